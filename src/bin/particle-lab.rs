@@ -1,0 +1,140 @@
+//! The particle-lab command line: run a scene headless, draw its figure.
+//! It drives scenes through the same specs and step function as the browser.
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() {
+    std::process::exit(cli::main());
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+mod cli {
+    use clap::{Parser, Subcommand, ValueEnum};
+    use particle_lab::render::native;
+    use particle_lab::scenes::{self, Params, Run};
+    use std::path::PathBuf;
+
+    #[derive(Parser)]
+    #[command(name = "particle-lab", version, about = "Particle-method scenes from the ETH notes, headless")]
+    struct Cli {
+        #[command(subcommand)]
+        command: Command,
+    }
+
+    #[derive(Clone, Copy, ValueEnum)]
+    enum Format {
+        Json,
+        Csv,
+    }
+
+    #[derive(Subcommand)]
+    enum Command {
+        /// Run a scene and print its observables and series.
+        Run {
+            scene: String,
+            /// NAME=VALUE, as in the URL (repeatable).
+            #[arg(long = "set", value_name = "NAME=VALUE")]
+            set: Vec<String>,
+            #[arg(long, default_value_t = 0)]
+            steps: u64,
+            #[arg(long, value_enum, default_value = "json")]
+            format: Format,
+        },
+        /// Draw a scene's figure to an SVG or PNG file.
+        Figure {
+            scene: String,
+            #[arg(long = "set", value_name = "NAME=VALUE")]
+            set: Vec<String>,
+            #[arg(long, default_value_t = 0)]
+            steps: u64,
+            #[arg(long)]
+            out: PathBuf,
+            #[arg(long, default_value_t = 1200)]
+            width: u32,
+            #[arg(long, default_value_t = 720)]
+            height: u32,
+        },
+        /// List the scenes and their parameters.
+        List,
+    }
+
+    /// A usage error: a one-line message, exit status 2.
+    struct Usage(String);
+
+    pub fn main() -> i32 {
+        let cli = Cli::parse();
+        match execute(cli.command) {
+            Ok(()) => 0,
+            Err(Usage(msg)) => {
+                eprintln!("particle-lab: {msg}");
+                2
+            }
+        }
+    }
+
+    /// Prints to stdout; a closed pipe (`| head`) ends quietly, not in a panic.
+    fn write_stdout(text: &str) {
+        use std::io::Write;
+        let mut out = std::io::stdout().lock();
+        let _ = out.write_all(text.as_bytes()).and_then(|_| out.flush());
+    }
+
+    /// Builds a run from the scene name and --set pairs: unknown names and
+    /// unparsable values are usage errors; clamped values become notes.
+    fn prepare(scene: &str, set: &[String], steps: u64) -> Result<(Run, Vec<String>), Usage> {
+        let spec = scenes::find(scene)
+            .ok_or_else(|| Usage(format!("unknown scene '{scene}'; known: {}", scenes::names())))?;
+        let mut params = Params::defaults(spec.params);
+        let mut notes = Vec::new();
+        for pair in set {
+            let (name, raw) = pair
+                .split_once('=')
+                .ok_or_else(|| Usage(format!("--set {pair}: expected NAME=VALUE")))?;
+            if let Some(note) = params.set_raw(name.trim(), raw).map_err(|e| Usage(e.message))? {
+                notes.push(note);
+            }
+        }
+        let mut run = Run::new(spec, params);
+        run.advance(steps);
+        Ok((run, notes))
+    }
+
+    fn execute(cmd: Command) -> Result<(), Usage> {
+        match cmd {
+            Command::Run { scene, set, steps, format } => {
+                let (run, notes) = prepare(&scene, &set, steps)?;
+                for n in &notes {
+                    eprintln!("note: {n}");
+                }
+                let report = run.report(notes);
+                let text = match format {
+                    Format::Json => format!("{}\n", report.to_json()),
+                    Format::Csv => report.to_csv(),
+                };
+                write_stdout(&text);
+            }
+            Command::Figure { scene, set, steps, out, width, height } => {
+                let (run, notes) = prepare(&scene, &set, steps)?;
+                for n in &notes {
+                    eprintln!("note: {n}");
+                }
+                native::save(&run.figure(), &out, (width, height)).map_err(Usage)?;
+                if let Some(msg) = run.divergence_message() {
+                    eprintln!("{msg}");
+                }
+                eprintln!("wrote {}", out.display());
+            }
+            Command::List => {
+                for s in scenes::registry() {
+                    println!("{} ({}): {}", s.name, s.notes, s.lesson);
+                    for p in s.params {
+                        println!("  {} = {}  [{}]  {}", p.name, p.default, p.accepted(), p.help);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,11 @@
+//! particle-lab: the lecture notes "Simulations using particles" (ETH Zurich)
+//! as scenes students can run. The physics is pure Rust and never knows it
+//! runs in a browser; only `web` touches the browser.
+
+pub mod numerics;
+pub mod render;
+pub mod scenes;
+pub mod stability;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;

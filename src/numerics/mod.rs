@@ -1,0 +1,10 @@
+//! Small numerical building blocks shared by the methods: complex numbers,
+//! polynomials and their roots.
+//!
+//! Every transcendental function goes through `libm`, so a computation gives
+//! the same bits natively and in WebAssembly.
+
+pub mod complex;
+pub mod poly;
+
+pub use complex::Complex;

@@ -1,0 +1,11 @@
+//! Drawing that needs no browser. A scene describes what to draw as a
+//! [`Figure`] (panels of lines, markers, filled rectangles and text in data
+//! coordinates); [`chart::draw`] draws it with plotters on any
+//! `DrawingBackend`: the canvas in the browser, SVG and PNG on the CLI.
+
+pub mod chart;
+pub mod figure;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod native;
+
+pub use figure::{Axis, Figure, Item, Panel, Rgba};

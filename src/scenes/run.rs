@@ -1,0 +1,184 @@
+//! A scene being run: the step counter, the divergence state, and the report
+//! in the JSON/CSV shape of the CLI contract (DESIGN.md).
+
+use super::{Observable, Params, Scene, SceneSpec, Series};
+use crate::render::Figure;
+use serde_json::{json, Map, Value as Json};
+
+/// Whether a run can go on.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Status {
+    Ok,
+    Diverged { step: u64, reason: String },
+}
+
+pub struct Run {
+    pub spec: &'static SceneSpec,
+    pub params: Params,
+    scene: Box<dyn Scene>,
+    steps: u64,
+    status: Status,
+}
+
+impl Run {
+    pub fn new(spec: &'static SceneSpec, params: Params) -> Self {
+        let scene = (spec.build)(&params);
+        Run { spec, params, scene, steps: 0, status: Status::Ok }
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    pub fn status(&self) -> &Status {
+        &self.status
+    }
+
+    /// One step; false once the run has diverged (then it no longer moves).
+    pub fn step(&mut self) -> bool {
+        if self.status != Status::Ok {
+            return false;
+        }
+        self.steps += 1;
+        if let Err(reason) = self.scene.step() {
+            self.status = Status::Diverged { step: self.steps, reason };
+            return false;
+        }
+        true
+    }
+
+    /// Up to `n` steps, stopping at divergence.
+    pub fn advance(&mut self, n: u64) {
+        for _ in 0..n {
+            if !self.step() {
+                break;
+            }
+        }
+    }
+
+    pub fn observables(&self) -> Vec<Observable> {
+        self.scene.observables()
+    }
+
+    pub fn series(&self) -> Vec<Series> {
+        self.scene.series()
+    }
+
+    pub fn figure(&self) -> Figure {
+        self.scene.figure()
+    }
+
+    pub fn drag(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
+        self.scene.drag(panel, x, y)
+    }
+
+    /// "diverged at step k: reason", or None while the run is fine.
+    pub fn divergence_message(&self) -> Option<String> {
+        match &self.status {
+            Status::Ok => None,
+            Status::Diverged { step, reason } => Some(format!("diverged at step {step}: {reason}")),
+        }
+    }
+
+    pub fn report(&self, notes: Vec<String>) -> Report {
+        Report {
+            scene: self.spec.name,
+            params: self.params.to_map().into_iter().map(|(k, v)| (k.to_string(), v)).collect(),
+            steps: self.steps,
+            status: self.status.clone(),
+            observables: self.observables(),
+            series: self.series(),
+            notes,
+        }
+    }
+}
+
+/// Everything a headless run prints.
+pub struct Report {
+    pub scene: &'static str,
+    pub params: Vec<(String, super::Value)>,
+    pub steps: u64,
+    pub status: Status,
+    pub observables: Vec<Observable>,
+    pub series: Vec<Series>,
+    pub notes: Vec<String>,
+}
+
+/// JSON numbers cannot be NaN or infinite: those print as null.
+fn number(x: f64) -> Json {
+    serde_json::Number::from_f64(x).map_or(Json::Null, Json::Number)
+}
+
+impl Report {
+    /// The contract's JSON object (DESIGN.md, "Contracts").
+    pub fn to_json(&self) -> Json {
+        let params: Map<String, Json> = self
+            .params
+            .iter()
+            .map(|(k, v)| (k.clone(), to_json_value(v)))
+            .collect();
+        let observables: Map<String, Json> = self
+            .observables
+            .iter()
+            .map(|o| (o.name.clone(), number(o.value)))
+            .collect();
+        let series: Map<String, Json> = self
+            .series
+            .iter()
+            .map(|s| {
+                let rows: Vec<Json> = s
+                    .rows
+                    .iter()
+                    .map(|r| Json::Array(r.iter().copied().map(number).collect()))
+                    .collect();
+                (s.name.clone(), json!({ "columns": s.columns, "rows": rows }))
+            })
+            .collect();
+        let (status, at, reason) = match &self.status {
+            Status::Ok => ("ok", Json::Null, Json::Null),
+            Status::Diverged { step, reason } => ("diverged", json!(step), json!(reason)),
+        };
+        json!({
+            "scene": self.scene,
+            "params": params,
+            "steps": self.steps,
+            "status": status,
+            "diverged_at": at,
+            "reason": reason,
+            "observables": observables,
+            "series": series,
+            "notes": self.notes,
+        })
+    }
+
+    /// CSV: the observables as a name,value table, then each series under a
+    /// `# series NAME` line, blocks separated by blank lines.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("# observables\nname,value\n");
+        for o in &self.observables {
+            out.push_str(&format!("{},{}\n", o.name, o.value));
+        }
+        for s in &self.series {
+            out.push_str(&series_csv(s));
+        }
+        out
+    }
+}
+
+/// One series as a CSV block (also what the browser's CSV export writes).
+pub fn series_csv(s: &Series) -> String {
+    let mut out = format!("\n# series {}\n{}\n", s.name, s.columns.join(","));
+    for r in &s.rows {
+        let cells: Vec<String> = r.iter().map(|x| x.to_string()).collect();
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+fn to_json_value(v: &super::Value) -> Json {
+    match v {
+        super::Value::Number(x) => number(*x),
+        other => serde_json::to_value(other).unwrap_or(Json::Null),
+    }
+}

@@ -1,0 +1,238 @@
+//! Scene `stability`: stability regions in the z = alpha dt plane, the
+//! model problem's trajectory, and the oscillator's amplification matrix
+//! (notes ch.1 sec.5).
+
+mod figure;
+mod geometry;
+
+use super::{Kind, Observable, ParamSpec, Params, Scale, Scene, SceneSpec, Series};
+use crate::numerics::Complex;
+use crate::render::Figure;
+use crate::stability::model_problem::{exact, Trajectory};
+use crate::stability::oscillator::{eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius};
+use crate::stability::region::{is_stable, max_root_modulus};
+use crate::stability::{CharPoly, Scheme};
+use std::collections::VecDeque;
+
+const SCHEMES: &[(&str, &str)] = &[
+    ("euler", "explicit Euler"),
+    ("implicit_euler", "implicit Euler"),
+    ("trapezoidal", "trapezoidal"),
+    ("ab2", "Adams-Bashforth 2"),
+    ("ab3", "Adams-Bashforth 3"),
+    ("leapfrog", "two-step leapfrog"),
+    ("rk2", "RK2 (Heun)"),
+    ("rk3", "RK3 (Kutta)"),
+    ("rk4", "RK4 (classical)"),
+    ("williamson_rk3", "Williamson RK3 (2N)"),
+];
+
+static PARAMS: [ParamSpec; 5] = [
+    ParamSpec {
+        name: "scheme",
+        label: "schemes",
+        unit: "",
+        default: "euler,ab2,rk4",
+        help: "Schemes whose stability regions and trajectories are shown.",
+        kind: Kind::Set { options: SCHEMES },
+    },
+    ParamSpec {
+        name: "alpha_re",
+        label: "Re alpha",
+        unit: "1/time",
+        default: "-1",
+        help: "Real part of alpha in dx/dt = alpha x: decay (< 0) or growth (> 0).",
+        kind: Kind::Range { min: -20.0, max: 20.0, scale: Scale::Linear, integer: false },
+    },
+    ParamSpec {
+        name: "alpha_im",
+        label: "Im alpha",
+        unit: "1/time",
+        default: "2",
+        help: "Imaginary part of alpha: the oscillation frequency of the exact solution.",
+        kind: Kind::Range { min: -20.0, max: 20.0, scale: Scale::Linear, integer: false },
+    },
+    ParamSpec {
+        name: "dt",
+        label: "time step dt",
+        unit: "time",
+        default: "0.5",
+        help: "The time step: z = alpha dt moves along a ray as dt grows.",
+        kind: Kind::Range { min: 1e-3, max: 10.0, scale: Scale::Log, integer: false },
+    },
+    ParamSpec {
+        name: "omega_dt",
+        label: "Omega dt",
+        unit: "",
+        default: "1",
+        help: "Oscillator x'' = -Omega^2 x under leapfrog/Verlet: stable up to Omega dt = 2.",
+        kind: Kind::Range { min: 0.0, max: 3.0, scale: Scale::Linear, integer: false },
+    },
+];
+
+pub const SPEC: SceneSpec = SceneSpec {
+    name: "stability",
+    title: "Stability regions",
+    lesson: "Where z = alpha dt must lie for a scheme not to blow up, and why leapfrog needs Omega dt <= 2.",
+    notes: "ch.1 sec.5",
+    params: &PARAMS,
+    build: |p| Box::new(Stability::new(p)),
+};
+
+/// How many trajectory points are kept for the plot and the series.
+const HISTORY: usize = 4000;
+
+/// One selected scheme: its polynomial and its trajectory on the model problem.
+struct Track {
+    scheme: Scheme,
+    cp: CharPoly,
+    trajectory: Trajectory,
+    history: VecDeque<(u64, Complex)>,
+}
+
+pub struct Stability {
+    tracks: Vec<Track>,
+    alpha: Complex,
+    dt: f64,
+    omega_dt: f64,
+}
+
+impl Stability {
+    pub fn new(p: &Params) -> Self {
+        let alpha = Complex::new(p.number("alpha_re"), p.number("alpha_im"));
+        let dt = p.number("dt");
+        let z = alpha.scale(dt);
+        let tracks = p
+            .set("scheme")
+            .iter()
+            .filter_map(|name| Scheme::from_name(name))
+            .map(|scheme| {
+                let cp = scheme.characteristic();
+                let trajectory = Trajectory::new(&cp, z);
+                let history = VecDeque::from([(0, trajectory.current())]);
+                Track { scheme, cp, trajectory, history }
+            })
+            .collect();
+        Stability { tracks, alpha, dt, omega_dt: p.number("omega_dt") }
+    }
+
+    fn z(&self) -> Complex {
+        self.alpha.scale(self.dt)
+    }
+}
+
+impl Scene for Stability {
+    fn step(&mut self) -> Result<(), String> {
+        let z = self.z();
+        for t in &mut self.tracks {
+            let x = t.trajectory.step().map_err(|why| {
+                let g = max_root_modulus(&t.cp, z);
+                format!("{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)", t.scheme.label())
+            })?;
+            if t.history.len() == HISTORY {
+                t.history.pop_front();
+            }
+            t.history.push_back((t.trajectory.n, x));
+        }
+        Ok(())
+    }
+
+    fn observables(&self) -> Vec<Observable> {
+        let z = self.z();
+        let mut out = vec![
+            Observable::new("z_re", "Re z", z.re),
+            Observable::new("z_im", "Im z", z.im),
+        ];
+        for t in &self.tracks {
+            let (n, l) = (t.scheme.name(), t.scheme.label());
+            let g = geometry::of(t.scheme);
+            out.push(Observable::new(format!("amplification_{n}"), format!("{l}: |R(z)| (max |zeta|)"), max_root_modulus(&t.cp, z)));
+            out.push(Observable::new(format!("stable_{n}"), format!("{l}: stable (1) or not (0)"), is_stable(&t.cp, z) as u8 as f64));
+            out.push(Observable::new(format!("real_intercept_{n}"), format!("{l}: real-axis intercept"), g.real_intercept.unwrap_or(f64::NEG_INFINITY)));
+            out.push(Observable::new(format!("imag_extent_{n}"), format!("{l}: imaginary-axis extent"), g.imag_extent.unwrap_or(f64::INFINITY)));
+        }
+        let [l1, l2] = eigenvalues(leapfrog_amplification_matrix(self.omega_dt, 1.0));
+        out.extend([
+            Observable::new("spectral_radius", "Verlet spectral radius max |lambda|", spectral_radius(self.omega_dt)),
+            Observable::new("frequency_ratio", "numerical frequency w / Omega", frequency_ratio(self.omega_dt).unwrap_or(f64::NAN)),
+            Observable::new("lambda1_re", "lambda1 re", l1.re),
+            Observable::new("lambda1_im", "lambda1 im", l1.im),
+            Observable::new("lambda2_re", "lambda2 re", l2.re),
+            Observable::new("lambda2_im", "lambda2 im", l2.im),
+        ]);
+        out
+    }
+
+    fn series(&self) -> Vec<Series> {
+        let mut out: Vec<Series> = self.tracks.iter().map(|t| boundary_series(t.scheme)).collect();
+        out.push(self.trajectory_series());
+        out.push(eigenvalue_series());
+        out
+    }
+
+    fn figure(&self) -> Figure {
+        figure::build(self)
+    }
+
+    fn drag(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
+        match panel {
+            // The point z = alpha dt is dragged; dt stays as set, alpha follows.
+            "zplane" => vec![("alpha_re", (x / self.dt).to_string()), ("alpha_im", (y / self.dt).to_string())],
+            _ => Vec::new(),
+        }
+    }
+}
+
+impl Stability {
+    fn trajectory_series(&self) -> Series {
+        let mut columns = vec!["n".to_string(), "t".into(), "exact_re".into(), "exact_im".into()];
+        for t in &self.tracks {
+            columns.push(format!("{}_re", t.scheme.name()));
+            columns.push(format!("{}_im", t.scheme.name()));
+        }
+        let len = self.tracks.first().map_or(0, |t| t.history.len());
+        let rows = (0..len)
+            .map(|i| {
+                let n = self.tracks[0].history[i].0;
+                let e = exact(self.z(), n);
+                let mut row = vec![n as f64, n as f64 * self.dt, e.re, e.im];
+                for t in &self.tracks {
+                    let x = t.history[i].1;
+                    row.extend([x.re, x.im]);
+                }
+                row
+            })
+            .collect();
+        Series { name: "trajectory".into(), columns, rows }
+    }
+}
+
+fn boundary_series(scheme: Scheme) -> Series {
+    let rows = geometry::of(scheme)
+        .locus
+        .iter()
+        .enumerate()
+        .flat_map(|(b, branch)| branch.iter().flatten().map(move |(th, z)| vec![b as f64, *th, z.re, z.im]))
+        .collect();
+    Series {
+        name: format!("boundary_{}", scheme.name()),
+        columns: vec!["branch".into(), "theta".into(), "re".into(), "im".into()],
+        rows,
+    }
+}
+
+/// The eigenvalues of G as Omega dt sweeps [0, 3].
+fn eigenvalue_series() -> Series {
+    let rows = (0..=300)
+        .map(|i| {
+            let w = i as f64 * 0.01;
+            let [a, b] = eigenvalues(leapfrog_amplification_matrix(w, 1.0));
+            vec![w, a.re, a.im, b.re, b.im]
+        })
+        .collect();
+    Series {
+        name: "eigenvalues".into(),
+        columns: ["omega_dt", "lambda1_re", "lambda1_im", "lambda2_re", "lambda2_im"].map(String::from).to_vec(),
+        rows,
+    }
+}

@@ -1,0 +1,46 @@
+//! The browser side (wasm32 only): picks the gallery or a scene from the
+//! URL and mounts it. Everything here is glue; the numbers come from the
+//! pure modules.
+
+mod controls;
+pub mod dom;
+mod gallery;
+pub mod host;
+mod panic;
+
+use crate::scenes::{find, names, query};
+use wasm_bindgen::prelude::*;
+
+/// The page's entry point (called by the `particle-lab-web` binary's main;
+/// exported too, for pages that load the library build directly).
+#[wasm_bindgen]
+pub fn start() {
+    panic::install();
+    let Some(root) = dom::document().get_element_by_id("app") else { return };
+    let search = dom::window().location().search().unwrap_or_default();
+    mount_from_query(&root, &search);
+}
+
+/// Mounts what `search` (a URL query) asks for into `root`.
+pub fn mount_from_query(root: &web_sys::Element, search: &str) -> Option<host::Shared> {
+    let pairs = query::parse(search);
+    let scene = pairs.iter().rev().find(|(k, _)| k == "scene").map(|(_, v)| v.clone());
+    let embed = pairs.iter().any(|(k, v)| k == "embed" && v == "1");
+    match scene.as_deref().map(|s| (s, find(s))) {
+        Some((_, Some(spec))) => Some(host::mount(root, spec, &pairs, embed)),
+        Some((name, None)) => {
+            gallery::mount(root, Some(format!("unknown scene '{name}'; known: {}", names())));
+            None
+        }
+        None => {
+            gallery::mount(root, None);
+            None
+        }
+    }
+}
+
+/// Panics on purpose, so the end-to-end tests can see the error banner.
+#[wasm_bindgen]
+pub fn debug_panic() {
+    panic!("debug_panic was called");
+}
