@@ -82,3 +82,14 @@ pub struct Panel {
 pub struct Figure {
     pub panels: Vec<Panel>,
 }
+
+impl Figure {
+    /// The first panel alone, filling the frame: a gallery thumbnail.
+    pub fn thumbnail(mut self) -> Figure {
+        self.panels.truncate(1);
+        if let Some(p) = self.panels.first_mut() {
+            p.frame = [0.0, 0.0, 1.0, 1.0];
+        }
+        self
+    }
+}

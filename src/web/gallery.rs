@@ -40,7 +40,7 @@ pub fn mount(root: &Element, message: Option<String>) {
         let run = Run::new(spec, Params::defaults(spec.params));
         if let Some(backend) = CanvasBackend::with_canvas_object(thumb) {
             let area = backend.into_drawing_area();
-            let _ = chart::draw(&area, &run.figure(), 0.55);
+            let _ = chart::draw(&area, &run.figure().thumbnail(), 1.2);
             let _ = area.present();
         }
     }

@@ -75,7 +75,10 @@ pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)
     attr(&canvas, "aria-label", &format!("{} figure", spec.title));
     let stage = el("div", "stage", "");
     append(&stage, &canvas);
-    append(&page, &stage);
+    let body = el("div", "scene-body", "");
+    let main_col = el("div", "main-col", "");
+    append(&body, &main_col);
+    append(&main_col, &stage);
 
     let toolbar = el("div", "toolbar", "");
     attr(&toolbar, "role", "toolbar");
@@ -95,12 +98,12 @@ pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)
     let embed_btn = button(&toolbar, "embed", "Embed");
     let png = button(&toolbar, "png", "PNG");
     let csv = button(&toolbar, "csv", "CSV");
-    append(&page, &toolbar);
+    append(&main_col, &toolbar);
 
     let links = el("div", "links", "");
     let share: HtmlInputElement = labelled_output(&links, "share-link", "link to this state");
     let embed_code: HtmlInputElement = labelled_output(&links, "embed-code", "iframe snippet");
-    append(&page, &links);
+    append(&main_col, &links);
 
     let panel = el("section", "controls", "");
     attr(&panel, "aria-label", "parameters");
@@ -108,10 +111,9 @@ pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)
     attr(&readouts, "aria-live", "polite");
     attr(&readouts, "aria-label", "observables");
     attr(&readouts, "id", "readouts");
-    let side = el("div", "side", "");
-    append(&side, &panel);
-    append(&side, &readouts);
-    append(&page, &side);
+    append(&main_col, &readouts);
+    append(&body, &panel);
+    append(&page, &body);
     append(root, &page);
 
     let mut run = Run::new(spec, params);
@@ -208,6 +210,25 @@ impl Host {
         self.sync_controls();
         self.update_url();
         self.dirty = true;
+    }
+
+    /// Sets one parameter from raw text, as a control would.
+    pub fn set_param(&mut self, name: &str, raw: &str) {
+        self.set_params(&[(name, raw.to_string())]);
+    }
+
+    /// Draws now instead of at the next animation frame.
+    pub fn render_now(&mut self) {
+        self.dirty = false;
+        self.render();
+    }
+
+    pub fn canvas(&self) -> &HtmlCanvasElement {
+        &self.canvas
+    }
+
+    pub fn run(&self) -> &Run {
+        &self.run
     }
 
     fn reset(&mut self) {

@@ -48,8 +48,11 @@ fn z_plane(s: &Stability) -> Panel {
     }
     items.push(axis_cross(w));
     for (i, t) in s.tracks.iter().enumerate() {
+        // A region without area (leapfrog's segment of the imaginary axis)
+        // is its locus: draw that one bold.
+        let width = if geometry::region(t.scheme, w).is_empty() { 5 } else { 2 };
         for b in &geometry::of(t.scheme).locus {
-            items.push(Item::Line { points: branch_points(b), color: Rgba::palette(i), width: 2, label: None });
+            items.push(Item::Line { points: branch_points(b), color: Rgba::palette(i), width, label: None });
         }
     }
     items.push(Item::Markers { points: vec![(z.re, z.im)], color: Rgba::BLACK, size: 5, label: None });
@@ -107,7 +110,7 @@ fn trajectory(s: &Stability) -> Panel {
     let (lo, hi) = ((lo - 1.0).floor().max(-320.0), (hi + 1.0).ceil().min(110.0));
     Panel {
         id: "trajectory",
-        title: format!("model problem dx/dt = αx, δt = {}: |x_n| against the exact solution", s.dt),
+        title: format!("|x_n| on dx/dt = αx with δt = {}, against the exact solution", s.dt),
         frame: [0.58, 0.0, 1.0, 0.5],
         x: Axis::linear("t", n_first as f64 * s.dt, t_max),
         y: Axis::log10("|x_n|", lo.min(-1.0), hi.max(1.0)),
@@ -121,8 +124,14 @@ fn oscillator(s: &Stability) -> Panel {
         .map(|k| Complex::cis(2.0 * std::f64::consts::PI * k as f64 / 200.0))
         .map(|c| (c.re, c.im))
         .collect();
+    // Branch 0: the eigenvalue in the upper half plane, then (past Omega dt
+    // = 2) the one outside the circle; branch 1 its partner. Continuous.
     let sweep: Vec<[Complex; 2]> = (0..=300)
-        .map(|i| eigenvalues(leapfrog_amplification_matrix(i as f64 * 0.01, 1.0)))
+        .map(|i| {
+            let [a, b] = eigenvalues(leapfrog_amplification_matrix(i as f64 * 0.01, 1.0));
+            let a_first = a.im > b.im || (a.im == b.im && a.abs() >= b.abs());
+            if a_first { [a, b] } else { [b, a] }
+        })
         .collect();
     let path = |j: usize| sweep.iter().map(|l| (l[j].re, l[j].im)).collect::<Vec<_>>();
     let current = eigenvalues(leapfrog_amplification_matrix(s.omega_dt, 1.0));

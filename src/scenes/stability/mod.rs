@@ -123,18 +123,25 @@ impl Stability {
 
 impl Scene for Stability {
     fn step(&mut self) -> Result<(), String> {
+        // Every track steps, so the histories stay aligned; the first failure is reported.
         let z = self.z();
+        let mut failure = None;
         for t in &mut self.tracks {
-            let x = t.trajectory.step().map_err(|why| {
-                let g = max_root_modulus(&t.cp, z);
-                format!("{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)", t.scheme.label())
-            })?;
+            let x = match t.trajectory.step() {
+                Ok(x) => x,
+                Err(why) => {
+                    let g = max_root_modulus(&t.cp, z);
+                    let reason = format!("{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)", t.scheme.label());
+                    failure.get_or_insert(reason);
+                    t.trajectory.current()
+                }
+            };
             if t.history.len() == HISTORY {
                 t.history.pop_front();
             }
             t.history.push_back((t.trajectory.n, x));
         }
-        Ok(())
+        failure.map_or(Ok(()), Err)
     }
 
     fn observables(&self) -> Vec<Observable> {
