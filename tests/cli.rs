@@ -6,19 +6,43 @@ use serde_json::Value;
 use std::process::{Command, Output};
 
 fn cli(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_particle-lab")).args(args).output().expect("the CLI runs")
+    Command::new(env!("CARGO_BIN_EXE_particle-lab"))
+        .args(args)
+        .output()
+        .expect("the CLI runs")
 }
 
 fn json(args: &[&str]) -> Value {
     let out = cli(args);
-    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("stdout is one JSON object")
 }
 
 #[test]
 fn run_prints_the_contract_json() {
-    let v = json(&["run", "stability", "--set", "scheme=rk4", "--format", "json"]);
-    for key in ["scene", "params", "steps", "status", "diverged_at", "reason", "observables", "series", "notes"] {
+    let v = json(&[
+        "run",
+        "stability",
+        "--set",
+        "scheme=rk4",
+        "--format",
+        "json",
+    ]);
+    for key in [
+        "scene",
+        "params",
+        "steps",
+        "status",
+        "diverged_at",
+        "reason",
+        "observables",
+        "series",
+        "notes",
+    ] {
         assert!(v.get(key).is_some(), "missing {key}");
     }
     assert_eq!(v["scene"], "stability");
@@ -28,17 +52,33 @@ fn run_prints_the_contract_json() {
     let ext = v["observables"]["imag_extent_rk4"].as_f64().unwrap();
     assert!((ext - 8f64.sqrt()).abs() < 1e-6);
     let boundary = &v["series"]["boundary_rk4"];
-    assert_eq!(boundary["columns"], serde_json::json!(["branch", "theta", "re", "im"]));
+    assert_eq!(
+        boundary["columns"],
+        serde_json::json!(["branch", "theta", "re", "im"])
+    );
     assert!(boundary["rows"].as_array().unwrap().len() > 1000);
 }
 
 #[test]
 fn a_diverged_run_says_where_and_why() {
-    let v = json(&["run", "stability", "--set", "scheme=euler", "--set", "dt=3", "--steps", "5000"]);
+    let v = json(&[
+        "run",
+        "stability",
+        "--set",
+        "scheme=euler",
+        "--set",
+        "dt=3",
+        "--steps",
+        "5000",
+    ]);
     assert_eq!(v["status"], "diverged");
     let k = v["diverged_at"].as_u64().unwrap();
     assert_eq!(v["steps"].as_u64().unwrap(), k);
-    assert!(v["reason"].as_str().unwrap().contains("exceeds"), "{}", v["reason"]);
+    assert!(
+        v["reason"].as_str().unwrap().contains("exceeds"),
+        "{}",
+        v["reason"]
+    );
 }
 
 #[test]
@@ -46,16 +86,28 @@ fn out_of_range_values_are_clamped_and_noted() {
     let v = json(&["run", "stability", "--set", "dt=1e9"]);
     assert_eq!(v["params"]["dt"], 10.0);
     let note = v["notes"][0].as_str().unwrap();
-    assert!(note.contains("dt") && note.contains("[0.001, 10]"), "{note}");
+    assert!(
+        note.contains("dt") && note.contains("[0.001, 10]"),
+        "{note}"
+    );
 }
 
 #[test]
 fn bad_input_exits_2_with_one_line_naming_it() {
     let cases: [(&[&str], &str); 5] = [
         (&["run", "nope"], "unknown scene 'nope'"),
-        (&["run", "stability", "--set", "bogus=1"], "unknown parameter 'bogus'"),
-        (&["run", "stability", "--set", "dt=abc"], "dt: 'abc' is not a number; expected a number in [0.001, 10]"),
-        (&["run", "stability", "--set", "scheme=rk5"], "scheme: 'rk5' is not an option"),
+        (
+            &["run", "stability", "--set", "bogus=1"],
+            "unknown parameter 'bogus'",
+        ),
+        (
+            &["run", "stability", "--set", "dt=abc"],
+            "dt: 'abc' is not a number; expected a number in [0.001, 10]",
+        ),
+        (
+            &["run", "stability", "--set", "scheme=rk5"],
+            "scheme: 'rk5' is not an option",
+        ),
         (&["run", "stability", "--set", "dt"], "expected NAME=VALUE"),
     ];
     for (args, want) in cases {
@@ -70,14 +122,31 @@ fn bad_input_exits_2_with_one_line_naming_it() {
 
 #[test]
 fn csv_has_the_observables_and_every_series() {
-    let out = cli(&["run", "stability", "--set", "scheme=ab3", "--steps", "10", "--format", "csv"]);
+    let out = cli(&[
+        "run",
+        "stability",
+        "--set",
+        "scheme=ab3",
+        "--steps",
+        "10",
+        "--format",
+        "csv",
+    ]);
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.starts_with("# observables\nname,value\n"));
-    for s in ["# series boundary_ab3", "# series trajectory", "# series eigenvalues"] {
+    for s in [
+        "# series boundary_ab3",
+        "# series trajectory",
+        "# series eigenvalues",
+    ] {
         assert!(text.contains(s), "missing {s}");
     }
     let traj = text.split("# series trajectory\n").nth(1).unwrap();
-    assert_eq!(traj.lines().take_while(|l| !l.is_empty()).count(), 1 + 11, "header + steps 0..=10");
+    assert_eq!(
+        traj.lines().take_while(|l| !l.is_empty()).count(),
+        1 + 11,
+        "header + steps 0..=10"
+    );
 }
 
 #[test]
@@ -88,13 +157,22 @@ fn figure_writes_svg_and_png() {
     let png = dir.join("region.png");
     for f in [&svg, &png] {
         let out = cli(&["figure", "stability", "--out", f.to_str().unwrap()]);
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("<svg") && text.contains("stability regions"));
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
-    let bad = cli(&["figure", "stability", "--out", dir.join("x.gif").to_str().unwrap()]);
+    let bad = cli(&[
+        "figure",
+        "stability",
+        "--out",
+        dir.join("x.gif").to_str().unwrap(),
+    ]);
     assert_eq!(bad.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).ok();
 }

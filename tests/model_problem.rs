@@ -8,7 +8,12 @@ use particle_lab::stability::Scheme;
 #[test]
 fn one_step_trajectories_are_powers_of_r() {
     let z = Complex::new(-0.3, 0.8);
-    for s in [Scheme::ExplicitEuler, Scheme::Rk4, Scheme::Trapezoidal, Scheme::ImplicitEuler] {
+    for s in [
+        Scheme::ExplicitEuler,
+        Scheme::Rk4,
+        Scheme::Trapezoidal,
+        Scheme::ImplicitEuler,
+    ] {
         let cp = s.characteristic();
         // R(z) = -c0 / c1 for a one-step scheme.
         let c = cp.in_zeta(z);
@@ -17,7 +22,11 @@ fn one_step_trajectories_are_powers_of_r() {
         for n in 1..=200u32 {
             let x = t.step().unwrap();
             let want = rz.powi(n);
-            assert!((x - want).abs() <= 1e-12 * want.abs(), "{} step {n}: {x:?} vs {want:?}", s.name());
+            assert!(
+                (x - want).abs() <= 1e-12 * want.abs(),
+                "{} step {n}: {x:?} vs {want:?}",
+                s.name()
+            );
         }
     }
 }
@@ -51,24 +60,35 @@ fn an_unstable_z_diverges_at_the_step_the_growth_factor_predicts() {
     let predicted = (100.0 * std::f64::consts::LN_10 / growth.ln()).ceil() as u64;
     match run.status() {
         Status::Diverged { step, reason } => {
-            assert!(step.abs_diff(predicted) <= 1, "diverged at {step}, predicted {predicted}");
+            assert!(
+                step.abs_diff(predicted) <= 1,
+                "diverged at {step}, predicted {predicted}"
+            );
             assert!(reason.contains("explicit Euler"), "{reason}");
         }
         Status::Ok => panic!("explicit Euler outside its region did not diverge"),
     }
     let before = run.steps();
-    assert!(!run.step() && run.steps() == before, "a diverged run must not move");
+    assert!(
+        !run.step() && run.steps() == before,
+        "a diverged run must not move"
+    );
 }
 
 #[test]
 fn a_stable_z_decays_with_the_exact_solution() {
     let spec = find("stability").unwrap();
     let mut p = Params::defaults(spec.params);
-    p.set_raw("scheme", "rk4,trapezoidal,implicit_euler").unwrap();
+    p.set_raw("scheme", "rk4,trapezoidal,implicit_euler")
+        .unwrap();
     let mut run = Run::new(spec, p);
     run.advance(2000);
     assert_eq!(run.status(), &Status::Ok);
-    let traj = run.series().into_iter().find(|s| s.name == "trajectory").unwrap();
+    let traj = run
+        .series()
+        .into_iter()
+        .find(|s| s.name == "trajectory")
+        .unwrap();
     let last = traj.rows.last().unwrap();
     for pair in last[4..].chunks(2) {
         let m = Complex::new(pair[0], pair[1]).abs();
@@ -87,7 +107,11 @@ fn trajectories_stay_aligned_when_one_scheme_diverges() {
     let mut run = Run::new(spec, p);
     run.advance(10_000);
     assert!(matches!(run.status(), Status::Diverged { .. }));
-    let traj = run.series().into_iter().find(|s| s.name == "trajectory").unwrap();
+    let traj = run
+        .series()
+        .into_iter()
+        .find(|s| s.name == "trajectory")
+        .unwrap();
     assert_eq!(traj.rows.last().unwrap()[0] as u64, run.steps());
     assert!(traj.rows.iter().all(|r| r.len() == traj.columns.len()));
 }

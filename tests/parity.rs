@@ -13,5 +13,8 @@ fn native_digest_matches_the_fixture_the_wasm_test_checks() {
         std::fs::write(path, &got).unwrap();
     }
     let want = std::fs::read_to_string(path).expect("tests/fixtures/parity.txt (bless it once)");
-    assert_eq!(got, want, "native results changed; if intended, bless the fixture");
+    assert_eq!(
+        got, want,
+        "native results changed; if intended, bless the fixture"
+    );
 }

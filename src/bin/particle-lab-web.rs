@@ -9,5 +9,7 @@ fn main() {
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
-    eprintln!("particle-lab-web is the browser app: run scripts/serve and open http://127.0.0.1:8080");
+    eprintln!(
+        "particle-lab-web is the browser app: run scripts/serve and open http://127.0.0.1:8080"
+    );
 }

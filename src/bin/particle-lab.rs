@@ -17,7 +17,11 @@ mod cli {
     use std::path::PathBuf;
 
     #[derive(Parser)]
-    #[command(name = "particle-lab", version, about = "Particle-method scenes from the ETH notes, headless")]
+    #[command(
+        name = "particle-lab",
+        version,
+        about = "Particle-method scenes from the ETH notes, headless"
+    )]
     struct Cli {
         #[command(subcommand)]
         command: Command,
@@ -84,15 +88,22 @@ mod cli {
     /// Builds a run from the scene name and --set pairs: unknown names and
     /// unparsable values are usage errors; clamped values become notes.
     fn prepare(scene: &str, set: &[String], steps: u64) -> Result<(Run, Vec<String>), Usage> {
-        let spec = scenes::find(scene)
-            .ok_or_else(|| Usage(format!("unknown scene '{scene}'; known: {}", scenes::names())))?;
+        let spec = scenes::find(scene).ok_or_else(|| {
+            Usage(format!(
+                "unknown scene '{scene}'; known: {}",
+                scenes::names()
+            ))
+        })?;
         let mut params = Params::defaults(spec.params);
         let mut notes = Vec::new();
         for pair in set {
             let (name, raw) = pair
                 .split_once('=')
                 .ok_or_else(|| Usage(format!("--set {pair}: expected NAME=VALUE")))?;
-            if let Some(note) = params.set_raw(name.trim(), raw).map_err(|e| Usage(e.message))? {
+            if let Some(note) = params
+                .set_raw(name.trim(), raw)
+                .map_err(|e| Usage(e.message))?
+            {
                 notes.push(note);
             }
         }
@@ -103,7 +114,12 @@ mod cli {
 
     fn execute(cmd: Command) -> Result<(), Usage> {
         match cmd {
-            Command::Run { scene, set, steps, format } => {
+            Command::Run {
+                scene,
+                set,
+                steps,
+                format,
+            } => {
                 let (run, notes) = prepare(&scene, &set, steps)?;
                 for n in &notes {
                     eprintln!("note: {n}");
@@ -115,7 +131,14 @@ mod cli {
                 };
                 write_stdout(&text);
             }
-            Command::Figure { scene, set, steps, out, width, height } => {
+            Command::Figure {
+                scene,
+                set,
+                steps,
+                out,
+                width,
+                height,
+            } => {
                 let (run, notes) = prepare(&scene, &set, steps)?;
                 for n in &notes {
                     eprintln!("note: {n}");
@@ -130,7 +153,13 @@ mod cli {
                 for s in scenes::registry() {
                     println!("{} ({}): {}", s.name, s.notes, s.lesson);
                     for p in s.params {
-                        println!("  {} = {}  [{}]  {}", p.name, p.default, p.accepted(), p.help);
+                        println!(
+                            "  {} = {}  [{}]  {}",
+                            p.name,
+                            p.default,
+                            p.accepted(),
+                            p.help
+                        );
                     }
                 }
             }

@@ -142,7 +142,13 @@ mod tests {
 
     #[test]
     fn sqrt_squares_back_on_every_quadrant() {
-        for &(re, im) in &[(3.0, 4.0), (-3.0, 4.0), (-3.0, -4.0), (3.0, -4.0), (-1.0, 0.0)] {
+        for &(re, im) in &[
+            (3.0, 4.0),
+            (-3.0, 4.0),
+            (-3.0, -4.0),
+            (3.0, -4.0),
+            (-1.0, 0.0),
+        ] {
             let z = Complex::new(re, im);
             let s = z.sqrt();
             assert!((s * s - z).abs() < 1e-14, "sqrt({z:?}) = {s:?}");

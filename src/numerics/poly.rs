@@ -54,7 +54,10 @@ impl Poly {
 
 /// Evaluates a polynomial with complex coefficients (lowest degree first).
 pub fn eval_complex(coeffs: &[Complex], x: Complex) -> Complex {
-    coeffs.iter().rev().fold(Complex::ZERO, |acc, &c| acc * x + c)
+    coeffs
+        .iter()
+        .rev()
+        .fold(Complex::ZERO, |acc, &c| acc * x + c)
 }
 
 /// All roots of `c[0] + c[1] x + ... + c[n] x^n`, with multiplicity.
@@ -82,7 +85,12 @@ fn quadratic_roots(a0: Complex, a1: Complex, a2: Complex) -> Vec<Complex> {
     // Pick the sign that adds magnitudes: q = -(a1 + sign * disc) / 2.
     let plus = a1 + disc;
     let minus = a1 - disc;
-    let q = if plus.abs() >= minus.abs() { plus } else { minus }.scale(-0.5);
+    let q = if plus.abs() >= minus.abs() {
+        plus
+    } else {
+        minus
+    }
+    .scale(-0.5);
     if q.abs() == 0.0 {
         return vec![Complex::ZERO, Complex::ZERO];
     }
@@ -166,7 +174,10 @@ mod tests {
             assert_eq!(got.len(), n);
             for w in &want[..n] {
                 let nearest = got.iter().map(|g| (*g - *w).abs()).fold(f64::MAX, f64::min);
-                assert!(nearest < 1e-12, "degree {n}: root {w:?} not found in {got:?}");
+                assert!(
+                    nearest < 1e-12,
+                    "degree {n}: root {w:?} not found in {got:?}"
+                );
             }
         }
     }

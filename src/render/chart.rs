@@ -25,7 +25,10 @@ impl PanelLayout {
         }
         let fx = (px - x0) / (x1 - x0);
         let fy = (y1 - py) / (y1 - y0);
-        Some((self.x.0 + fx * (self.x.1 - self.x.0), self.y.0 + fy * (self.y.1 - self.y.0)))
+        Some((
+            self.x.0 + fx * (self.x.1 - self.x.0),
+            self.y.0 + fy * (self.y.1 - self.y.0),
+        ))
     }
 }
 
@@ -44,7 +47,10 @@ pub fn draw<DB: DrawingBackend>(
             let [fx0, fy0, fx1, fy1] = p.frame;
             let area = root.clone().shrink(
                 ((fx0 * w as f64) as u32, (fy0 * h as f64) as u32),
-                (((fx1 - fx0) * w as f64) as u32, ((fy1 - fy0) * h as f64) as u32),
+                (
+                    ((fx1 - fx0) * w as f64) as u32,
+                    ((fy1 - fy0) * h as f64) as u32,
+                ),
             );
             draw_panel(&area, p, scale).map_err(|e| format!("panel {}: {e}", p.id))
         })
@@ -60,7 +66,12 @@ struct Margins {
 
 fn margins(scale: f64) -> Margins {
     let s = |v: f64| (v * scale).round() as u32;
-    Margins { caption: s(22.0), left: s(54.0), bottom: s(38.0), outer: s(8.0) }
+    Margins {
+        caption: s(22.0),
+        left: s(54.0),
+        bottom: s(38.0),
+        outer: s(8.0),
+    }
 }
 
 fn draw_panel<DB: DrawingBackend>(
@@ -118,10 +129,20 @@ fn draw_panel<DB: DrawingBackend>(
             .map_err(|e| e.to_string())?;
     }
     let (px, py) = chart.plotting_area().get_pixel_range();
-    Ok(PanelLayout { id: p.id, px: (px.start, px.end), py: (py.start, py.end), x, y })
+    Ok(PanelLayout {
+        id: p.id,
+        px: (px.start, px.end),
+        py: (py.start, py.end),
+        x,
+        y,
+    })
 }
 
-type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
 type Bounds = ((f64, f64), (f64, f64));
 
 /// Draws one item; true if it added a legend entry.
@@ -133,14 +154,27 @@ fn draw_item<DB: DrawingBackend>(
 ) -> Result<bool, String> {
     let px = |v: u32| ((v as f64 * scale).round() as u32).max(1);
     let (anno, label) = match item {
-        Item::Rects { rects, color, label } => {
+        Item::Rects {
+            rects,
+            color,
+            label,
+        } => {
             let style = color_of(*color).filled();
             let a = chart
-                .draw_series(rects.iter().map(|r| Rectangle::new([(r[0], r[1]), (r[2], r[3])], style)))
+                .draw_series(
+                    rects
+                        .iter()
+                        .map(|r| Rectangle::new([(r[0], r[1]), (r[2], r[3])], style)),
+                )
                 .map_err(|e| e.to_string())?;
             (Some(a), label.as_ref().map(|l| (l, style)))
         }
-        Item::Line { points, color, width, label } => {
+        Item::Line {
+            points,
+            color,
+            width,
+            label,
+        } => {
             let style = color_of(*color).stroke_width(px(*width));
             let segments = clip_polyline(points, bounds);
             let a = chart
@@ -148,7 +182,12 @@ fn draw_item<DB: DrawingBackend>(
                 .map_err(|e| e.to_string())?;
             (Some(a), label.as_ref().map(|l| (l, style)))
         }
-        Item::Markers { points, color, size, label } => {
+        Item::Markers {
+            points,
+            color,
+            size,
+            label,
+        } => {
             let style = color_of(*color).filled();
             let r = px(*size) as i32;
             let inside = points.iter().copied().filter(|&q| contains(bounds, q));
@@ -159,7 +198,9 @@ fn draw_item<DB: DrawingBackend>(
         }
         Item::Text { at, text, color } => {
             if contains(bounds, *at) {
-                let font = ("sans-serif", 12.0 * scale).into_font().color(&color_of(*color));
+                let font = ("sans-serif", 12.0 * scale)
+                    .into_font()
+                    .color(&color_of(*color));
                 chart
                     .draw_series(std::iter::once(Text::new(text.clone(), *at, font)))
                     .map_err(|e| e.to_string())?;
@@ -171,7 +212,10 @@ fn draw_item<DB: DrawingBackend>(
         (Some(a), Some((text, style))) => {
             let swatch = (8.0 * scale) as i32;
             a.label(text.as_str()).legend(move |(x, y)| {
-                Rectangle::new([(x, y - swatch / 2), (x + 2 * swatch, y + swatch / 2)], style.filled())
+                Rectangle::new(
+                    [(x, y - swatch / 2), (x + 2 * swatch, y + swatch / 2)],
+                    style.filled(),
+                )
             });
             Ok(true)
         }
@@ -193,7 +237,10 @@ fn equalise(x: &Axis, y: &Axis, w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
     let per_unit = (w / xr).min(h / yr);
     let (nx, ny) = (w / per_unit, h / per_unit);
     let (cx, cy) = (0.5 * (x.min + x.max), 0.5 * (y.min + y.max));
-    ((cx - nx / 2.0, cx + nx / 2.0), (cy - ny / 2.0, cy + ny / 2.0))
+    (
+        (cx - nx / 2.0, cx + nx / 2.0),
+        (cy - ny / 2.0, cy + ny / 2.0),
+    )
 }
 
 fn tick_formatter(log10: bool) -> impl Fn(&f64) -> String {
@@ -208,7 +255,11 @@ fn tick_formatter(log10: bool) -> impl Fn(&f64) -> String {
         } else {
             let s = format!("{v:.3}");
             let s = s.trim_end_matches('0').trim_end_matches('.');
-            if s == "-0" { "0".into() } else { s.into() }
+            if s == "-0" {
+                "0".into()
+            } else {
+                s.into()
+            }
         }
     }
 }
@@ -221,7 +272,11 @@ pub fn clip_polyline(points: &[(f64, f64)], bounds: Bounds) -> Vec<Vec<(f64, f64
     let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
     for pair in points.windows(2) {
         let (a, b) = (pair[0], pair[1]);
-        let clipped = if finite(&a) && finite(&b) { clip_segment(a, b, bounds) } else { None };
+        let clipped = if finite(&a) && finite(&b) {
+            clip_segment(a, b, bounds)
+        } else {
+            None
+        };
         match clipped {
             Some((ca, cb)) => {
                 if current.last() != Some(&ca) {
@@ -247,10 +302,19 @@ pub fn clip_polyline(points: &[(f64, f64)], bounds: Bounds) -> Vec<Vec<(f64, f64
     out
 }
 
-fn clip_segment(a: (f64, f64), b: (f64, f64), ((x0, x1), (y0, y1)): Bounds) -> Option<((f64, f64), (f64, f64))> {
+fn clip_segment(
+    a: (f64, f64),
+    b: (f64, f64),
+    ((x0, x1), (y0, y1)): Bounds,
+) -> Option<((f64, f64), (f64, f64))> {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
-    for (p, q) in [(-dx, a.0 - x0), (dx, x1 - a.0), (-dy, a.1 - y0), (dy, y1 - a.1)] {
+    for (p, q) in [
+        (-dx, a.0 - x0),
+        (dx, x1 - a.0),
+        (-dy, a.1 - y0),
+        (dy, y1 - a.1),
+    ] {
         if p == 0.0 {
             if q < 0.0 {
                 return None;
@@ -264,7 +328,10 @@ fn clip_segment(a: (f64, f64), b: (f64, f64), ((x0, x1), (y0, y1)): Bounds) -> O
             }
         }
     }
-    (t0 <= t1).then(|| ((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+    (t0 <= t1).then_some((
+        (a.0 + t0 * dx, a.1 + t0 * dy),
+        (a.0 + t1 * dx, a.1 + t1 * dy),
+    ))
 }
 
 #[cfg(test)]
@@ -274,7 +341,14 @@ mod tests {
     #[test]
     fn clipping_cuts_at_the_bounds_and_breaks_at_nan() {
         let b = ((0.0, 1.0), (0.0, 1.0));
-        let pts = [(-1.0, 0.5), (0.5, 0.5), (f64::NAN, 0.0), (0.2, 0.2), (0.4, 0.4), (2.0, 2.0)];
+        let pts = [
+            (-1.0, 0.5),
+            (0.5, 0.5),
+            (f64::NAN, 0.0),
+            (0.2, 0.2),
+            (0.4, 0.4),
+            (2.0, 2.0),
+        ];
         let segs = clip_polyline(&pts, b);
         assert_eq!(segs.len(), 2);
         assert_eq!(segs[0], vec![(0.0, 0.5), (0.5, 0.5)]);
@@ -283,7 +357,13 @@ mod tests {
 
     #[test]
     fn layout_maps_pixels_back_to_data() {
-        let l = PanelLayout { id: "p", px: (100, 300), py: (50, 150), x: (-2.0, 2.0), y: (0.0, 1.0) };
+        let l = PanelLayout {
+            id: "p",
+            px: (100, 300),
+            py: (50, 150),
+            x: (-2.0, 2.0),
+            y: (0.0, 1.0),
+        };
         assert_eq!(l.to_data(200.0, 100.0), Some((0.0, 0.5)));
         assert_eq!(l.to_data(100.0, 150.0), Some((-2.0, 0.0)));
         assert_eq!(l.to_data(99.0, 100.0), None);

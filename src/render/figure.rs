@@ -43,11 +43,21 @@ pub struct Axis {
 
 impl Axis {
     pub fn linear(label: impl Into<String>, min: f64, max: f64) -> Self {
-        Axis { label: label.into(), min, max, log10: false }
+        Axis {
+            label: label.into(),
+            min,
+            max,
+            log10: false,
+        }
     }
 
     pub fn log10(label: impl Into<String>, min: f64, max: f64) -> Self {
-        Axis { label: label.into(), min, max, log10: true }
+        Axis {
+            label: label.into(),
+            min,
+            max,
+            log10: true,
+        }
     }
 }
 
@@ -55,13 +65,31 @@ impl Axis {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {
     /// A polyline; a non-finite point breaks it.
-    Line { points: Vec<(f64, f64)>, color: Rgba, width: u32, label: Option<String> },
+    Line {
+        points: Vec<(f64, f64)>,
+        color: Rgba,
+        width: u32,
+        label: Option<String>,
+    },
     /// Filled circles of radius `size` pixels (before the scale factor).
-    Markers { points: Vec<(f64, f64)>, color: Rgba, size: u32, label: Option<String> },
+    Markers {
+        points: Vec<(f64, f64)>,
+        color: Rgba,
+        size: u32,
+        label: Option<String>,
+    },
     /// Filled rectangles [x0, y0, x1, y1].
-    Rects { rects: Vec<[f64; 4]>, color: Rgba, label: Option<String> },
+    Rects {
+        rects: Vec<[f64; 4]>,
+        color: Rgba,
+        label: Option<String>,
+    },
     /// A text label anchored at its left baseline.
-    Text { at: (f64, f64), text: String, color: Rgba },
+    Text {
+        at: (f64, f64),
+        text: String,
+        color: Rgba,
+    },
 }
 
 /// One chart. `frame` places it on the canvas as fractions [x0, y0, x1, y1]

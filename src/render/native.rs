@@ -18,7 +18,11 @@ fn register_font() {
 
 /// Writes the figure as SVG or PNG, chosen by the file's extension.
 pub fn save(fig: &Figure, path: &Path, size: (u32, u32)) -> Result<(), String> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
     match ext.as_str() {
         "svg" => {
             register_font(); // plotters measures SVG text with the same font
@@ -32,6 +36,9 @@ pub fn save(fig: &Figure, path: &Path, size: (u32, u32)) -> Result<(), String> {
             chart::draw(&root, fig, 1.0)?;
             root.present().map_err(|e| e.to_string())
         }
-        _ => Err(format!("--out {}: the file must end in .svg or .png", path.display())),
+        _ => Err(format!(
+            "--out {}: the file must end in .svg or .png",
+            path.display()
+        )),
     }
 }

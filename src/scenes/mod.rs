@@ -27,7 +27,12 @@ pub struct Observable {
 
 impl Observable {
     pub fn new(name: impl Into<String>, label: impl Into<String>, value: f64) -> Self {
-        Observable { name: name.into(), label: label.into(), value, unit: "" }
+        Observable {
+            name: name.into(),
+            label: label.into(),
+            value,
+            unit: "",
+        }
     }
 }
 
@@ -78,5 +83,9 @@ pub fn find(name: &str) -> Option<&'static SceneSpec> {
 
 /// The names of all scenes, for messages.
 pub fn names() -> String {
-    registry().iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+    registry()
+        .iter()
+        .map(|s| s.name)
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -21,11 +21,20 @@ pub enum Scale {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Kind {
     /// A number in [min, max]; `integer` rounds it.
-    Range { min: f64, max: f64, scale: Scale, integer: bool },
+    Range {
+        min: f64,
+        max: f64,
+        scale: Scale,
+        integer: bool,
+    },
     /// One name among `options` (name, label).
-    Choice { options: &'static [(&'static str, &'static str)] },
+    Choice {
+        options: &'static [(&'static str, &'static str)],
+    },
     /// Any subset of `options`, written comma-separated.
-    Set { options: &'static [(&'static str, &'static str)] },
+    Set {
+        options: &'static [(&'static str, &'static str)],
+    },
 }
 
 /// The declaration of one scene parameter.
@@ -81,9 +90,15 @@ impl ParamSpec {
     /// What the parameter accepts, in words, for messages.
     pub fn accepted(&self) -> String {
         match &self.kind {
-            Kind::Range { min, max, integer, .. } => {
+            Kind::Range {
+                min, max, integer, ..
+            } => {
                 let what = if *integer { "an integer" } else { "a number" };
-                format!("{what} in [{}, {}]", format_number(*min), format_number(*max))
+                format!(
+                    "{what} in [{}, {}]",
+                    format_number(*min),
+                    format_number(*max)
+                )
             }
             Kind::Choice { options } => format!("one of {}", names(options)),
             Kind::Set { options } => format!("a comma-separated subset of {}", names(options)),
@@ -98,7 +113,9 @@ impl ParamSpec {
             message: format!("{}: {why}; expected {}", self.name, self.accepted()),
         };
         match &self.kind {
-            Kind::Range { min, max, integer, .. } => {
+            Kind::Range {
+                min, max, integer, ..
+            } => {
                 let x: f64 = raw
                     .parse()
                     .map_err(|_| refuse(format!("'{raw}' is not a number")))?;
@@ -109,7 +126,11 @@ impl ParamSpec {
                 let clamped = rounded.clamp(*min, *max);
                 let note = (clamped != x).then(|| {
                     let (lo, hi) = (format_number(*min), format_number(*max));
-                    format!("{} = {raw} is outside [{lo}, {hi}]; set to {}", self.name, format_number(clamped))
+                    format!(
+                        "{} = {raw} is outside [{lo}, {hi}]; set to {}",
+                        self.name,
+                        format_number(clamped)
+                    )
                 });
                 Ok((Value::Number(clamped), note))
             }
@@ -145,7 +166,11 @@ impl ParamSpec {
 }
 
 fn names(options: &[(&str, &str)]) -> String {
-    options.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+    options
+        .iter()
+        .map(|(n, _)| *n)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// A full set of values for a scene's parameters, in declaration order.
@@ -166,7 +191,10 @@ pub struct Parsed {
 
 impl Params {
     pub fn defaults(specs: &'static [ParamSpec]) -> Self {
-        Params { specs, values: specs.iter().map(ParamSpec::default_value).collect() }
+        Params {
+            specs,
+            values: specs.iter().map(ParamSpec::default_value).collect(),
+        }
     }
 
     pub fn specs(&self) -> &'static [ParamSpec] {
@@ -263,7 +291,12 @@ mod tests {
             unit: "",
             default: "0.1",
             help: "",
-            kind: Kind::Range { min: 1e-3, max: 10.0, scale: Scale::Log, integer: false },
+            kind: Kind::Range {
+                min: 1e-3,
+                max: 10.0,
+                scale: Scale::Log,
+                integer: false,
+            },
         },
         ParamSpec {
             name: "mode",
@@ -271,7 +304,9 @@ mod tests {
             unit: "",
             default: "a",
             help: "",
-            kind: Kind::Choice { options: &[("a", "A"), ("b", "B")] },
+            kind: Kind::Choice {
+                options: &[("a", "A"), ("b", "B")],
+            },
         },
         ParamSpec {
             name: "pick",
@@ -279,7 +314,9 @@ mod tests {
             unit: "",
             default: "x",
             help: "",
-            kind: Kind::Set { options: &[("x", "X"), ("y", "Y"), ("z", "Z")] },
+            kind: Kind::Set {
+                options: &[("x", "X"), ("y", "Y"), ("z", "Z")],
+            },
         },
     ];
 
@@ -288,7 +325,10 @@ mod tests {
         let mut p = Params::defaults(&SPECS);
         let note = p.set_raw("dt", "1e9").unwrap().expect("a clamp note");
         assert_eq!(p.number("dt"), 10.0);
-        assert!(note.contains("dt") && note.contains("[0.001, 10]"), "{note}");
+        assert!(
+            note.contains("dt") && note.contains("[0.001, 10]"),
+            "{note}"
+        );
     }
 
     #[test]
@@ -297,7 +337,9 @@ mod tests {
         let parsed = p.apply([("dt", "abc"), ("nope", "1"), ("mode", "c"), ("dt", "inf")]);
         assert_eq!(parsed.errors.len(), 4);
         assert!(parsed.errors[0].message.contains("'abc' is not a number"));
-        assert!(parsed.errors[1].message.contains("unknown parameter 'nope'"));
+        assert!(parsed.errors[1]
+            .message
+            .contains("unknown parameter 'nope'"));
         assert!(parsed.errors[2].message.contains("one of a, b"));
         assert_eq!(p, Params::defaults(&SPECS));
     }

@@ -31,7 +31,9 @@ fn encode(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for b in s.bytes() {
         match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' | b',' => out.push(b as char),
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' | b',' => {
+                out.push(b as char)
+            }
             _ => out.push_str(&format!("%{b:02X}")),
         }
     }
@@ -70,17 +72,35 @@ mod tests {
 
     #[test]
     fn round_trips_names_values_and_odd_characters() {
-        let pairs = [("scene", "stability"), ("scheme", "euler,rk4"), ("x", "a b&c=d%"), ("dt", "1e-3")];
+        let pairs = [
+            ("scene", "stability"),
+            ("scheme", "euler,rk4"),
+            ("x", "a b&c=d%"),
+            ("dt", "1e-3"),
+        ];
         let q = build(pairs);
-        assert_eq!(q, "?scene=stability&scheme=euler,rk4&x=a%20b%26c%3Dd%25&dt=1e-3");
+        assert_eq!(
+            q,
+            "?scene=stability&scheme=euler,rk4&x=a%20b%26c%3Dd%25&dt=1e-3"
+        );
         let back = parse(&q);
-        let want: Vec<(String, String)> = pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
+        let want: Vec<(String, String)> = pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
         assert_eq!(back, want);
     }
 
     #[test]
     fn malformed_escapes_survive_as_text() {
-        assert_eq!(parse("a=%zz&b=%4&c"), vec![("a".into(), "%zz".into()), ("b".into(), "%4".into()), ("c".into(), "".into())]);
+        assert_eq!(
+            parse("a=%zz&b=%4&c"),
+            vec![
+                ("a".into(), "%zz".into()),
+                ("b".into(), "%4".into()),
+                ("c".into(), "".into())
+            ]
+        );
         assert_eq!(parse("dt=1%2e5+x"), vec![("dt".into(), "1.5 x".into())]);
     }
 }

@@ -23,7 +23,13 @@ pub struct Run {
 impl Run {
     pub fn new(spec: &'static SceneSpec, params: Params) -> Self {
         let scene = (spec.build)(&params);
-        Run { spec, params, scene, steps: 0, status: Status::Ok }
+        Run {
+            spec,
+            params,
+            scene,
+            steps: 0,
+            status: Status::Ok,
+        }
     }
 
     pub fn steps(&self) -> u64 {
@@ -41,7 +47,10 @@ impl Run {
         }
         self.steps += 1;
         if let Err(reason) = self.scene.step() {
-            self.status = Status::Diverged { step: self.steps, reason };
+            self.status = Status::Diverged {
+                step: self.steps,
+                reason,
+            };
             return false;
         }
         true
@@ -83,7 +92,12 @@ impl Run {
     pub fn report(&self, notes: Vec<String>) -> Report {
         Report {
             scene: self.spec.name,
-            params: self.params.to_map().into_iter().map(|(k, v)| (k.to_string(), v)).collect(),
+            params: self
+                .params
+                .to_map()
+                .into_iter()
+                .map(|(k, v)| (k.to_string(), v))
+                .collect(),
             steps: self.steps,
             status: self.status.clone(),
             observables: self.observables(),
@@ -131,7 +145,10 @@ impl Report {
                     .iter()
                     .map(|r| Json::Array(r.iter().copied().map(number).collect()))
                     .collect();
-                (s.name.clone(), json!({ "columns": s.columns, "rows": rows }))
+                (
+                    s.name.clone(),
+                    json!({ "columns": s.columns, "rows": rows }),
+                )
             })
             .collect();
         let (status, at, reason) = match &self.status {

@@ -19,7 +19,12 @@ const AT_ORIGIN: f64 = 1e-9;
 
 /// How far the region reaches from the origin along t -> t * direction
 /// (|direction| = 1), or `None` if it is stable up to `reach`.
-pub fn extent_along(cp: &CharPoly, locus: &[Branch], direction: Complex, reach: f64) -> Option<f64> {
+pub fn extent_along(
+    cp: &CharPoly,
+    locus: &[Branch],
+    direction: Complex,
+    reach: f64,
+) -> Option<f64> {
     let stable_at = |t: f64| is_stable(cp, direction.scale(t));
     let mut cuts = ray_crossings(locus, direction);
     cuts.retain(|&t| t > AT_ORIGIN && t < reach);

@@ -20,7 +20,11 @@ pub struct CharPoly {
 impl CharPoly {
     /// A linear multistep scheme sum alpha_i x^{n+i} = dt sum beta_i f^{n+i} (eq. 9).
     pub fn multistep(alpha: &[f64], beta: &[f64]) -> Self {
-        assert_eq!(alpha.len(), beta.len(), "alpha and beta need one entry per step");
+        assert_eq!(
+            alpha.len(),
+            beta.len(),
+            "alpha and beta need one entry per step"
+        );
         let coeffs = alpha
             .iter()
             .zip(beta)
@@ -31,7 +35,9 @@ impl CharPoly {
 
     /// A one-step scheme with x^{n+1} = P(z)/Q(z) x^n.
     pub fn one_step(p: Poly, q: Poly) -> Self {
-        CharPoly { coeffs: vec![p.scale(-1.0), q] }
+        CharPoly {
+            coeffs: vec![p.scale(-1.0), q],
+        }
     }
 
     /// Number of steps k (the degree in zeta).

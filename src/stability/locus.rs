@@ -56,7 +56,11 @@ fn match_nearest(prev: &[Complex], next: Vec<Complex>) -> Vec<Complex> {
     let mut best: Option<(f64, Vec<usize>)> = None;
     let mut perm: Vec<usize> = (0..n).collect();
     permutations(&mut perm, 0, &mut |p| {
-        let cost: f64 = p.iter().enumerate().map(|(i, &j)| (prev[i] - next[j]).abs()).sum();
+        let cost: f64 = p
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| (prev[i] - next[j]).abs())
+            .sum();
         if best.as_ref().is_none_or(|(c, _)| cost < *c) {
             best = Some((cost, p.to_vec()));
         }

@@ -24,7 +24,11 @@ pub struct Trajectory {
 impl Trajectory {
     pub fn new(cp: &CharPoly, z: Complex) -> Self {
         let window = (0..cp.steps() as u64).map(|j| exact(z, j)).collect();
-        Trajectory { coeffs: cp.in_zeta(z), window, n: 0 }
+        Trajectory {
+            coeffs: cp.in_zeta(z),
+            window,
+            n: 0,
+        }
     }
 
     fn k(&self) -> u64 {
@@ -49,7 +53,9 @@ impl Trajectory {
         if lead.abs() == 0.0 {
             return Err("z is the scheme's pole: the implicit solve is singular".into());
         }
-        let rest = (0..k).fold(Complex::ZERO, |acc, i| acc + self.coeffs[i] * self.window[i]);
+        let rest = (0..k).fold(Complex::ZERO, |acc, i| {
+            acc + self.coeffs[i] * self.window[i]
+        });
         let next = -rest / lead;
         self.window.rotate_left(1);
         self.window[k - 1] = next;

@@ -34,15 +34,11 @@ pub fn is_stable(cp: &CharPoly, z: Complex) -> bool {
         return false;
     }
     // Roots on the unit circle must be simple: a double root there grows like n.
-    let on_circle: Vec<Complex> = rs
-        .into_iter()
-        .filter(|r| r.abs() > 1.0 - 1e-9)
-        .collect();
-    on_circle.iter().enumerate().all(|(i, a)| {
-        on_circle[i + 1..]
-            .iter()
-            .all(|b| (*a - *b).abs() > 1e-7)
-    })
+    let on_circle: Vec<Complex> = rs.into_iter().filter(|r| r.abs() > 1.0 - 1e-9).collect();
+    on_circle
+        .iter()
+        .enumerate()
+        .all(|(i, a)| on_circle[i + 1..].iter().all(|b| (*a - *b).abs() > 1e-7))
 }
 
 /// A rectangle of the z-plane, [x0, x1] x [y0, y1].

@@ -55,8 +55,7 @@ pub fn butcher_stability_polynomial(t: &ButcherTableau) -> Poly {
             .fold(Poly::constant(1.0), |acc, (&a, kj)| acc.add(&kj.scale(a)));
         k.push(z.mul(&arg));
     }
-    t.b
-        .iter()
+    t.b.iter()
         .zip(&k)
         .fold(Poly::constant(1.0), |acc, (&b, ki)| acc.add(&ki.scale(b)))
 }

@@ -15,19 +15,36 @@ const LINEAR_STEPS: f64 = 1000.0;
 /// The inputs of one parameter, kept so values can be shown again after a
 /// clamp, a drag or a reset.
 pub enum Control {
-    Range { spec: &'static ParamSpec, slider: HtmlInputElement, number: HtmlInputElement },
-    Choice { select: HtmlSelectElement },
-    Set { boxes: Vec<(&'static str, HtmlInputElement)> },
+    Range {
+        spec: &'static ParamSpec,
+        slider: HtmlInputElement,
+        number: HtmlInputElement,
+    },
+    Choice {
+        select: HtmlSelectElement,
+    },
+    Set {
+        boxes: Vec<(&'static str, HtmlInputElement)>,
+    },
 }
 
 /// Builds the control for `spec` into `parent`; `changed(name, raw)` is
 /// called on every user edit.
-pub fn build(parent: &Element, spec: &'static ParamSpec, changed: impl Fn(&str, String) + Clone + 'static) -> Control {
+pub fn build(
+    parent: &Element,
+    spec: &'static ParamSpec,
+    changed: impl Fn(&str, String) + Clone + 'static,
+) -> Control {
     let row = el("div", "control", "");
     attr(&row, "data-param", spec.name);
     let id = format!("param-{}", spec.name);
     let control = match &spec.kind {
-        Kind::Range { min, max, scale, integer } => {
+        Kind::Range {
+            min,
+            max,
+            scale,
+            integer,
+        } => {
             let label = el("label", "", spec.label);
             attr(&label, "for", &id);
             append(&row, &label);
@@ -48,10 +65,16 @@ pub fn build(parent: &Element, spec: &'static ParamSpec, changed: impl Fn(&str, 
             append(&row, &number);
             append(&row, &el("span", "unit", spec.unit));
             let (s, n, f) = (slider.clone(), spec, changed.clone());
-            on(&slider, "input", move |_| f(n.name, slider_to_value(n, s.value_as_number()).to_string()));
+            on(&slider, "input", move |_| {
+                f(n.name, slider_to_value(n, s.value_as_number()).to_string())
+            });
             let (num, f) = (number.clone(), changed.clone());
             on(&number, "change", move |_| f(spec.name, num.value()));
-            Control::Range { spec, slider, number }
+            Control::Range {
+                spec,
+                slider,
+                number,
+            }
         }
         Kind::Choice { options } => {
             let label = el("label", "", spec.label);
@@ -88,7 +111,11 @@ pub fn build(parent: &Element, spec: &'static ParamSpec, changed: impl Fn(&str, 
                 let all: Vec<HtmlInputElement> = boxes.iter().map(|(_, b)| b.clone()).collect();
                 let f = changed.clone();
                 on(b, "change", move |_| {
-                    let chosen: Vec<String> = all.iter().filter(|b| b.checked()).map(|b| b.value()).collect();
+                    let chosen: Vec<String> = all
+                        .iter()
+                        .filter(|b| b.checked())
+                        .map(|b| b.value())
+                        .collect();
                     f(spec.name, chosen.join(","));
                 });
             }
@@ -107,7 +134,14 @@ impl Control {
     /// Shows `value` in the inputs (no events fire).
     pub fn show(&self, value: &Value) {
         match (self, value) {
-            (Control::Range { spec, slider, number }, Value::Number(x)) => {
+            (
+                Control::Range {
+                    spec,
+                    slider,
+                    number,
+                },
+                Value::Number(x),
+            ) => {
                 slider.set_value_as_number(value_to_slider(spec, *x));
                 number.set_value(&crate::scenes::params::format_number(*x));
                 crate::web::dom::attr(slider, "aria-valuetext", &format!("{x} {}", spec.unit));
@@ -133,7 +167,11 @@ fn slider_span(min: f64, max: f64, scale: Scale, integer: bool) -> (f64, f64, f6
 
 fn slider_to_value(spec: &ParamSpec, pos: f64) -> f64 {
     match spec.kind {
-        Kind::Range { min, scale: Scale::Log, .. } => {
+        Kind::Range {
+            min,
+            scale: Scale::Log,
+            ..
+        } => {
             // Round to 4 significant digits so the URL stays readable.
             let v = min * libm::pow(10.0, pos / LOG_STEPS);
             let digits = libm::pow(10.0, 3.0 - libm::floor(libm::log10(v)));
@@ -145,7 +183,11 @@ fn slider_to_value(spec: &ParamSpec, pos: f64) -> f64 {
 
 fn value_to_slider(spec: &ParamSpec, x: f64) -> f64 {
     match spec.kind {
-        Kind::Range { min, scale: Scale::Log, .. } => libm::log10(x / min) * LOG_STEPS,
+        Kind::Range {
+            min,
+            scale: Scale::Log,
+            ..
+        } => libm::log10(x / min) * LOG_STEPS,
         _ => x,
     }
 }
@@ -154,5 +196,10 @@ fn value_to_slider(spec: &ParamSpec, x: f64) -> f64 {
 pub fn is_text_entry(target: Option<web_sys::EventTarget>) -> bool {
     target
         .and_then(|t| t.dyn_into::<Element>().ok())
-        .is_some_and(|e| matches!(e.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA" | "BUTTON"))
+        .is_some_and(|e| {
+            matches!(
+                e.tag_name().as_str(),
+                "INPUT" | "SELECT" | "TEXTAREA" | "BUTTON"
+            )
+        })
 }

@@ -26,7 +26,9 @@ pub fn el(tag: &str, class: &str, text: &str) -> Element {
 
 /// A new element of a concrete type.
 pub fn typed<T: JsCast>(tag: &str, class: &str) -> T {
-    el(tag, class, "").dyn_into::<T>().expect("element of the requested type")
+    el(tag, class, "")
+        .dyn_into::<T>()
+        .expect("element of the requested type")
 }
 
 pub fn attr(e: &Element, name: &str, value: &str) {

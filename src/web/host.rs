@@ -40,12 +40,24 @@ pub type Shared = Rc<RefCell<Host>>;
 
 /// Mounts `spec` into `root`, with the state read from URL pairs. Bad
 /// pairs are named in a notice and ignored; clamped values are noted.
-pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)], embed: bool) -> Shared {
+pub fn mount(
+    root: &Element,
+    spec: &'static SceneSpec,
+    pairs: &[(String, String)],
+    embed: bool,
+) -> Shared {
     let mut params = Params::defaults(spec.params);
-    let scene_pairs = pairs.iter().filter(|(k, _)| !query::HOST_KEYS.contains(&k.as_str()));
+    let scene_pairs = pairs
+        .iter()
+        .filter(|(k, _)| !query::HOST_KEYS.contains(&k.as_str()));
     let parsed = params.apply(scene_pairs.map(|(k, v)| (k.as_str(), v.as_str())));
     let mut messages: Vec<String> = parsed.notes;
-    messages.extend(parsed.errors.into_iter().map(|e| format!("ignored: {}", e.message)));
+    messages.extend(
+        parsed
+            .errors
+            .into_iter()
+            .map(|e| format!("ignored: {}", e.message)),
+    );
     let steps = host_number(pairs, "steps", 0, MAX_REPLAY, &mut messages);
     let speed = host_number(pairs, "speed", 1, MAX_SPEED, &mut messages);
 
@@ -56,7 +68,14 @@ pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)
         attr(&back, "href", "./");
         append(&head, &back);
         append(&head, &el("h1", "", spec.title));
-        append(&head, &el("p", "lesson", &format!("{} (notes {})", spec.lesson, spec.notes)));
+        append(
+            &head,
+            &el(
+                "p",
+                "lesson",
+                &format!("{} (notes {})", spec.lesson, spec.notes),
+            ),
+        );
         append(&page, &head);
     }
     let notices = el("div", "notices", "");
@@ -142,11 +161,17 @@ pub fn mount(root: &Element, spec: &'static SceneSpec, pairs: &[(String, String)
             h.borrow_mut().set_params(&[(name, raw)]);
         }
     };
-    let built: Vec<(&'static str, Control)> =
-        spec.params.iter().map(|p| (p.name, controls::build(&panel, p, changed.clone()))).collect();
+    let built: Vec<(&'static str, Control)> = spec
+        .params
+        .iter()
+        .map(|p| (p.name, controls::build(&panel, p, changed.clone())))
+        .collect();
     host.borrow_mut().controls = built;
 
-    wire_toolbar(&host, [&play, &step, &reset, &share_btn, &embed_btn, &png, &csv]);
+    wire_toolbar(
+        &host,
+        [&play, &step, &reset, &share_btn, &embed_btn, &png, &csv],
+    );
     wire_pointer(&host);
     wire_keys(&host);
     {
@@ -180,8 +205,16 @@ fn labelled_output(parent: &Element, id: &str, text: &str) -> HtmlInputElement {
 }
 
 /// An integer host setting from the URL (steps, speed), clamped with a note.
-fn host_number(pairs: &[(String, String)], key: &str, lo: u64, hi: u64, messages: &mut Vec<String>) -> u64 {
-    let Some((_, raw)) = pairs.iter().rev().find(|(k, _)| k == key) else { return lo };
+fn host_number(
+    pairs: &[(String, String)],
+    key: &str,
+    lo: u64,
+    hi: u64,
+    messages: &mut Vec<String>,
+) -> u64 {
+    let Some((_, raw)) = pairs.iter().rev().find(|(k, _)| k == key) else {
+        return lo;
+    };
     match raw.trim().parse::<f64>() {
         Ok(x) if x.is_finite() => {
             let v = x.round().clamp(lo as f64, hi as f64) as u64;
@@ -191,7 +224,9 @@ fn host_number(pairs: &[(String, String)], key: &str, lo: u64, hi: u64, messages
             v
         }
         _ => {
-            messages.push(format!("ignored: {key}: '{raw}' is not a number; expected an integer in [{lo}, {hi}]"));
+            messages.push(format!(
+                "ignored: {key}: '{raw}' is not a number; expected an integer in [{lo}, {hi}]"
+            ));
             lo
         }
     }
@@ -204,7 +239,12 @@ impl Host {
         let mut params = self.run.params.clone();
         let parsed = params.apply(changes.iter().map(|(k, v)| (*k, v.as_str())));
         let mut messages = parsed.notes;
-        messages.extend(parsed.errors.into_iter().map(|e| format!("ignored: {}", e.message)));
+        messages.extend(
+            parsed
+                .errors
+                .into_iter()
+                .map(|e| format!("ignored: {}", e.message)),
+        );
         self.show_messages(&messages);
         self.run = Run::new(self.spec, params);
         self.sync_controls();
@@ -258,7 +298,12 @@ impl Host {
     /// The query that reproduces this state: every parameter, the step count
     /// and the speed.
     fn state_query(&self, embed: bool) -> String {
-        let values: Vec<(&str, String)> = self.run.params.iter().map(|(k, v)| (k, v.to_string())).collect();
+        let values: Vec<(&str, String)> = self
+            .run
+            .params
+            .iter()
+            .map(|(k, v)| (k, v.to_string()))
+            .collect();
         let mut pairs: Vec<(&str, &str)> = vec![("scene", self.spec.name)];
         pairs.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
         let steps = self.run.steps().to_string();
@@ -273,12 +318,20 @@ impl Host {
 
     fn page_url(&self, q: &str) -> String {
         let loc = window().location();
-        let base = format!("{}{}", loc.origin().unwrap_or_default(), loc.pathname().unwrap_or_default());
+        let base = format!(
+            "{}{}",
+            loc.origin().unwrap_or_default(),
+            loc.pathname().unwrap_or_default()
+        );
         format!("{base}{q}")
     }
 
     fn update_url(&self) {
-        let embed = window().location().search().unwrap_or_default().contains("embed=1");
+        let embed = window()
+            .location()
+            .search()
+            .unwrap_or_default()
+            .contains("embed=1");
         let q = self.state_query(embed);
         if let Ok(h) = window().history() {
             let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&q));
@@ -286,8 +339,13 @@ impl Host {
     }
 
     fn update_play(&self) {
-        self.play.set_text_content(Some(if self.playing { "Pause" } else { "Play" }));
-        attr(&self.play, "aria-pressed", if self.playing { "true" } else { "false" });
+        self.play
+            .set_text_content(Some(if self.playing { "Pause" } else { "Play" }));
+        attr(
+            &self.play,
+            "aria-pressed",
+            if self.playing { "true" } else { "false" },
+        );
     }
 
     /// One animation frame: advance if playing, draw if anything changed.
@@ -309,7 +367,11 @@ impl Host {
 
     fn render(&mut self) {
         let dpr = window().device_pixel_ratio().max(1.0);
-        let css_w = self.canvas.parent_element().map_or(900, |p| p.client_width()).clamp(320, 1400) as f64;
+        let css_w = self
+            .canvas
+            .parent_element()
+            .map_or(900, |p| p.client_width())
+            .clamp(320, 1400) as f64;
         let css_h = (css_w * 0.6).round();
         let (w, h) = ((css_w * dpr).round() as u32, (css_h * dpr).round() as u32);
         if self.canvas.width() != w || self.canvas.height() != h {
@@ -358,7 +420,10 @@ impl Host {
 
     fn export_csv(&self) {
         let csv: String = self.run.series().iter().map(series_csv).collect();
-        let href = format!("data:text/csv;charset=utf-8,{}", js_sys::encode_uri_component(&csv));
+        let href = format!(
+            "data:text/csv;charset=utf-8,{}",
+            js_sys::encode_uri_component(&csv)
+        );
         download(&href, &format!("{}.csv", self.spec.name));
     }
 
@@ -388,11 +453,18 @@ fn format_readout(x: f64) -> String {
     if x.is_nan() {
         "undefined".into()
     } else if x.is_infinite() {
-        if x > 0.0 { "unbounded".into() } else { "-unbounded".into() }
+        if x > 0.0 {
+            "unbounded".into()
+        } else {
+            "-unbounded".into()
+        }
     } else if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
         format!("{x:.6e}")
     } else {
-        format!("{:.6}", x).trim_end_matches('0').trim_end_matches('.').to_string()
+        format!("{:.6}", x)
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string()
     }
 }
 
@@ -442,14 +514,19 @@ fn wire_pointer(host: &Shared) {
     let drag = {
         let host = host.clone();
         move |e: web_sys::Event, always: bool| {
-            let Some(m) = e.dyn_ref::<MouseEvent>() else { return };
+            let Some(m) = e.dyn_ref::<MouseEvent>() else {
+                return;
+            };
             if !always && m.buttons() & 1 == 0 {
                 return;
             }
             let mut h = host.borrow_mut();
             let dpr = window().device_pixel_ratio().max(1.0);
             let (px, py) = (m.offset_x() as f64 * dpr, m.offset_y() as f64 * dpr);
-            let hit = h.layouts.iter().find_map(|l| l.to_data(px, py).map(|(x, y)| (l.id, x, y)));
+            let hit = h
+                .layouts
+                .iter()
+                .find_map(|l| l.to_data(px, py).map(|(x, y)| (l.id, x, y)));
             if let Some((panel, x, y)) = hit {
                 let changes = h.run.drag(panel, x, y);
                 if !changes.is_empty() {
@@ -471,7 +548,9 @@ fn wire_keys(host: &Shared) {
         if controls::is_text_entry(e.target()) {
             return;
         }
-        let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else { return };
+        let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
+            return;
+        };
         let mut h = h.borrow_mut();
         match k.key().as_str() {
             " " => {
@@ -490,7 +569,9 @@ fn wire_keys(host: &Shared) {
 }
 
 fn start_loop(host: &Shared) {
-    let cell: Rc<RefCell<Option<Closure<dyn FnMut()>>>> = Rc::new(RefCell::new(None));
+    // The frame closure re-schedules itself, so it must be reachable from itself.
+    type Frame = Rc<RefCell<Option<Closure<dyn FnMut()>>>>;
+    let cell: Frame = Rc::new(RefCell::new(None));
     let again = cell.clone();
     let h = host.clone();
     *cell.borrow_mut() = Some(Closure::new(move || {

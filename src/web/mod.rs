@@ -16,7 +16,9 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen]
 pub fn start() {
     panic::install();
-    let Some(root) = dom::document().get_element_by_id("app") else { return };
+    let Some(root) = dom::document().get_element_by_id("app") else {
+        return;
+    };
     let search = dom::window().location().search().unwrap_or_default();
     mount_from_query(&root, &search);
 }
@@ -24,12 +26,19 @@ pub fn start() {
 /// Mounts what `search` (a URL query) asks for into `root`.
 pub fn mount_from_query(root: &web_sys::Element, search: &str) -> Option<host::Shared> {
     let pairs = query::parse(search);
-    let scene = pairs.iter().rev().find(|(k, _)| k == "scene").map(|(_, v)| v.clone());
+    let scene = pairs
+        .iter()
+        .rev()
+        .find(|(k, _)| k == "scene")
+        .map(|(_, v)| v.clone());
     let embed = pairs.iter().any(|(k, v)| k == "embed" && v == "1");
     match scene.as_deref().map(|s| (s, find(s))) {
         Some((_, Some(spec))) => Some(host::mount(root, spec, &pairs, embed)),
         Some((name, None)) => {
-            gallery::mount(root, Some(format!("unknown scene '{name}'; known: {}", names())));
+            gallery::mount(
+                root,
+                Some(format!("unknown scene '{name}'; known: {}", names())),
+            );
             None
         }
         None => {

@@ -18,7 +18,10 @@ fn show_banner(message: &str) {
     let banner = el("div", "banner error", "");
     attr(&banner, "id", "panic-banner");
     attr(&banner, "role", "alert");
-    append(&banner, &el("strong", "", "Something went wrong in the simulation. "));
+    append(
+        &banner,
+        &el("strong", "", "Something went wrong in the simulation. "),
+    );
     append(&banner, &el("span", "", message));
     let reset = el("button", "", "Reset");
     on(&reset, "click", |_| {

@@ -4,15 +4,37 @@
 
 use particle_lab::scenes::{find, Params, Run};
 
+/// A scene, its --set pairs and the steps to run.
+pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
+
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [(&str, &[(&str, &str)], u64); 3] = [
+pub const CASES: [Case; 3] = [
     (
         "stability",
-        &[("scheme", "euler,implicit_euler,trapezoidal,ab2,ab3,leapfrog,rk2,rk3,rk4,williamson_rk3"), ("omega_dt", "1.7")],
+        &[
+            (
+                "scheme",
+                "euler,implicit_euler,trapezoidal,ab2,ab3,leapfrog,rk2,rk3,rk4,williamson_rk3",
+            ),
+            ("omega_dt", "1.7"),
+        ],
         300,
     ),
-    ("stability", &[("scheme", "euler,ab3"), ("dt", "2"), ("alpha_im", "0.5")], 5000),
-    ("stability", &[("scheme", "rk4"), ("alpha_re", "-3"), ("dt", "0.9"), ("omega_dt", "2.001")], 50),
+    (
+        "stability",
+        &[("scheme", "euler,ab3"), ("dt", "2"), ("alpha_im", "0.5")],
+        5000,
+    ),
+    (
+        "stability",
+        &[
+            ("scheme", "rk4"),
+            ("alpha_re", "-3"),
+            ("dt", "0.9"),
+            ("omega_dt", "2.001"),
+        ],
+        50,
+    ),
 ];
 
 /// FNV-1a over the report's JSON text: floats print shortest-round-trip,
@@ -29,7 +51,9 @@ pub fn digest() -> String {
             let mut run = Run::new(spec, p);
             run.advance(*steps);
             let text = run.report(Vec::new()).to_json().to_string();
-            let h = text.bytes().fold(0xcbf29ce484222325_u64, |h, b| (h ^ b as u64).wrapping_mul(0x100000001b3));
+            let h = text.bytes().fold(0xcbf29ce484222325_u64, |h, b| {
+                (h ^ b as u64).wrapping_mul(0x100000001b3)
+            });
             format!("{scene} {steps} {h:016x} {}\n", text.len())
         })
         .collect()

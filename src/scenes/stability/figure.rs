@@ -9,10 +9,17 @@ use crate::stability::oscillator::{eigenvalues, leapfrog_amplification_matrix, s
 use crate::stability::region::Window;
 
 /// The z-plane window that holds every region's interesting part.
-const HOME: Window = Window { x0: -4.5, x1: 1.5, y0: -3.2, y1: 3.2 };
+const HOME: Window = Window {
+    x0: -4.5,
+    x1: 1.5,
+    y0: -3.2,
+    y1: 3.2,
+};
 
 pub fn build(s: &Stability) -> Figure {
-    Figure { panels: vec![z_plane(s), trajectory(s), oscillator(s)] }
+    Figure {
+        panels: vec![z_plane(s), trajectory(s), oscillator(s)],
+    }
 }
 
 /// HOME, doubled until it holds z (so that the point is never off the plot,
@@ -23,7 +30,12 @@ fn window_for(z: Complex) -> Window {
         if z.re > w.x0 && z.re < w.x1 && z.im > w.y0 && z.im < w.y1 {
             break;
         }
-        w = Window { x0: w.x0 * 2.0, x1: w.x1 * 2.0, y0: w.y0 * 2.0, y1: w.y1 * 2.0 };
+        w = Window {
+            x0: w.x0 * 2.0,
+            x1: w.x1 * 2.0,
+            y0: w.y0 * 2.0,
+            y1: w.y1 * 2.0,
+        };
     }
     w
 }
@@ -50,13 +62,31 @@ fn z_plane(s: &Stability) -> Panel {
     for (i, t) in s.tracks.iter().enumerate() {
         // A region without area (leapfrog's segment of the imaginary axis)
         // is its locus: draw that one bold.
-        let width = if geometry::region(t.scheme, w).is_empty() { 5 } else { 2 };
+        let width = if geometry::region(t.scheme, w).is_empty() {
+            5
+        } else {
+            2
+        };
         for b in &geometry::of(t.scheme).locus {
-            items.push(Item::Line { points: branch_points(b), color: Rgba::palette(i), width, label: None });
+            items.push(Item::Line {
+                points: branch_points(b),
+                color: Rgba::palette(i),
+                width,
+                label: None,
+            });
         }
     }
-    items.push(Item::Markers { points: vec![(z.re, z.im)], color: Rgba::BLACK, size: 5, label: None });
-    items.push(Item::Text { at: (z.re + 0.02 * (w.x1 - w.x0), z.im), text: "z".into(), color: Rgba::BLACK });
+    items.push(Item::Markers {
+        points: vec![(z.re, z.im)],
+        color: Rgba::BLACK,
+        size: 5,
+        label: None,
+    });
+    items.push(Item::Text {
+        at: (z.re + 0.02 * (w.x1 - w.x0), z.im),
+        text: "z".into(),
+        color: Rgba::BLACK,
+    });
     Panel {
         id: "zplane",
         title: format!("stability regions; z = αδt = {:.3} {:+.3}i", z.re, z.im),
@@ -70,7 +100,13 @@ fn z_plane(s: &Stability) -> Panel {
 
 fn axis_cross(w: Window) -> Item {
     Item::Line {
-        points: vec![(w.x0 * 4.0, 0.0), (w.x1 * 4.0, 0.0), (f64::NAN, f64::NAN), (0.0, w.y0 * 4.0), (0.0, w.y1 * 4.0)],
+        points: vec![
+            (w.x0 * 4.0, 0.0),
+            (w.x1 * 4.0, 0.0),
+            (f64::NAN, f64::NAN),
+            (0.0, w.y0 * 4.0),
+            (0.0, w.y1 * 4.0),
+        ],
         color: Rgba::GREY,
         width: 1,
         label: None,
@@ -79,38 +115,73 @@ fn axis_cross(w: Window) -> Item {
 
 fn log10_abs(x: Complex) -> f64 {
     let a = x.abs();
-    if a > 0.0 { libm::log10(a) } else { f64::NAN }
+    if a > 0.0 {
+        libm::log10(a)
+    } else {
+        f64::NAN
+    }
 }
 
 fn trajectory(s: &Stability) -> Panel {
     let z = s.z();
-    let n_last = s.tracks.first().and_then(|t| t.history.back()).map_or(0, |h| h.0);
-    let n_first = s.tracks.first().and_then(|t| t.history.front()).map_or(0, |h| h.0);
+    let n_last = s
+        .tracks
+        .first()
+        .and_then(|t| t.history.back())
+        .map_or(0, |h| h.0);
+    let n_first = s
+        .tracks
+        .first()
+        .and_then(|t| t.history.front())
+        .map_or(0, |h| h.0);
     let t_max = (n_last as f64 * s.dt).max(10.0 * s.dt);
     // log10 |e^{z n}| = n Re z / ln 10: a straight line.
     let exact_at = |n: u64| n as f64 * z.re / std::f64::consts::LN_10;
     let mut items = vec![Item::Line {
-        points: vec![(n_first as f64 * s.dt, exact_at(n_first)), (t_max, exact_at((t_max / s.dt) as u64))],
+        points: vec![
+            (n_first as f64 * s.dt, exact_at(n_first)),
+            (t_max, exact_at((t_max / s.dt) as u64)),
+        ],
         color: Rgba::BLACK,
         width: 2,
         label: Some("exact e^{αt}".into()),
     }];
-    let (mut lo, mut hi) = (exact_at(n_first).min(exact_at(n_last)), exact_at(n_first).max(exact_at(n_last)));
+    let (mut lo, mut hi) = (
+        exact_at(n_first).min(exact_at(n_last)),
+        exact_at(n_first).max(exact_at(n_last)),
+    );
     for (i, t) in s.tracks.iter().enumerate() {
-        let points: Vec<(f64, f64)> = t.history.iter().map(|(n, x)| (*n as f64 * s.dt, log10_abs(*x))).collect();
+        let points: Vec<(f64, f64)> = t
+            .history
+            .iter()
+            .map(|(n, x)| (*n as f64 * s.dt, log10_abs(*x)))
+            .collect();
         for p in points.iter().filter(|p| p.1.is_finite()) {
             lo = lo.min(p.1);
             hi = hi.max(p.1);
         }
         if points.len() < 60 {
-            items.push(Item::Markers { points: points.clone(), color: Rgba::palette(i), size: 2, label: None });
+            items.push(Item::Markers {
+                points: points.clone(),
+                color: Rgba::palette(i),
+                size: 2,
+                label: None,
+            });
         }
-        items.push(Item::Line { points, color: Rgba::palette(i), width: 2, label: Some(t.scheme.label().into()) });
+        items.push(Item::Line {
+            points,
+            color: Rgba::palette(i),
+            width: 2,
+            label: Some(t.scheme.label().into()),
+        });
     }
     let (lo, hi) = ((lo - 1.0).floor().max(-320.0), (hi + 1.0).ceil().min(110.0));
     Panel {
         id: "trajectory",
-        title: format!("|x_n| on dx/dt = αx with δt = {}, against the exact solution", s.dt),
+        title: format!(
+            "|x_n| on dx/dt = αx with δt = {}, against the exact solution",
+            s.dt
+        ),
         frame: [0.58, 0.0, 1.0, 0.5],
         x: Axis::linear("t", n_first as f64 * s.dt, t_max),
         y: Axis::log10("|x_n|", lo.min(-1.0), hi.max(1.0)),
@@ -130,26 +201,61 @@ fn oscillator(s: &Stability) -> Panel {
         .map(|i| {
             let [a, b] = eigenvalues(leapfrog_amplification_matrix(i as f64 * 0.01, 1.0));
             let a_first = a.im > b.im || (a.im == b.im && a.abs() >= b.abs());
-            if a_first { [a, b] } else { [b, a] }
+            if a_first {
+                [a, b]
+            } else {
+                [b, a]
+            }
         })
         .collect();
     let path = |j: usize| sweep.iter().map(|l| (l[j].re, l[j].im)).collect::<Vec<_>>();
     let current = eigenvalues(leapfrog_amplification_matrix(s.omega_dt, 1.0));
     let rho = spectral_radius(s.omega_dt);
-    let colour = if rho > 1.0 + 1e-12 { Rgba::palette(1) } else { Rgba::palette(0) };
+    let colour = if rho > 1.0 + 1e-12 {
+        Rgba::palette(1)
+    } else {
+        Rgba::palette(0)
+    };
     Panel {
         id: "oscillator",
-        title: format!("Verlet/leapfrog G(Ωδt = {:.3}): max |λ| = {rho:.6}", s.omega_dt),
+        title: format!(
+            "Verlet/leapfrog G(Ωδt = {:.3}): max |λ| = {rho:.6}",
+            s.omega_dt
+        ),
         frame: [0.58, 0.5, 1.0, 1.0],
         x: Axis::linear("Re λ", -3.0, 1.6),
         y: Axis::linear("Im λ", -1.4, 1.4),
         equal_aspect: true,
         items: vec![
-            Item::Line { points: circle, color: Rgba::GREY, width: 1, label: Some("|λ| = 1".into()) },
-            Item::Line { points: path(0), color: Rgba(180, 180, 220, 1.0), width: 2, label: None },
-            Item::Line { points: path(1), color: Rgba(180, 180, 220, 1.0), width: 2, label: None },
-            Item::Markers { points: vec![(-1.0, 0.0)], color: Rgba::GREY, size: 3, label: None },
-            Item::Text { at: (-1.55, 0.12), text: "Ωδt = 2".into(), color: Rgba::GREY },
+            Item::Line {
+                points: circle,
+                color: Rgba::GREY,
+                width: 1,
+                label: Some("|λ| = 1".into()),
+            },
+            Item::Line {
+                points: path(0),
+                color: Rgba(180, 180, 220, 1.0),
+                width: 2,
+                label: None,
+            },
+            Item::Line {
+                points: path(1),
+                color: Rgba(180, 180, 220, 1.0),
+                width: 2,
+                label: None,
+            },
+            Item::Markers {
+                points: vec![(-1.0, 0.0)],
+                color: Rgba::GREY,
+                size: 3,
+                label: None,
+            },
+            Item::Text {
+                at: (-1.55, 0.12),
+                text: "Ωδt = 2".into(),
+                color: Rgba::GREY,
+            },
             Item::Markers {
                 points: current.iter().map(|l| (l.re, l.im)).collect(),
                 color: colour,

@@ -3,8 +3,8 @@
 //! shaded region for a view window, kept for the last few windows. Moving a
 //! slider rebuilds the scene, not this.
 
-use crate::stability::locus::{boundary_locus, Branch};
 use crate::stability::axes::{imaginary_axis_extent, real_axis_intercept};
+use crate::stability::locus::{boundary_locus, Branch};
 use crate::stability::region::{stable_runs, Window};
 use crate::stability::Scheme;
 use std::collections::HashMap;
@@ -22,8 +22,12 @@ pub struct Geometry {
 }
 
 pub fn of(s: Scheme) -> &'static Geometry {
-    static CACHE: [OnceLock<Geometry>; Scheme::ALL.len()] = [const { OnceLock::new() }; Scheme::ALL.len()];
-    let i = Scheme::ALL.iter().position(|&x| x == s).expect("every scheme is in ALL");
+    static CACHE: [OnceLock<Geometry>; Scheme::ALL.len()] =
+        [const { OnceLock::new() }; Scheme::ALL.len()];
+    let i = Scheme::ALL
+        .iter()
+        .position(|&x| x == s)
+        .expect("every scheme is in ALL");
     CACHE[i].get_or_init(|| {
         let cp = s.characteristic();
         let locus = boundary_locus(&cp, LOCUS_SAMPLES);
@@ -40,14 +44,22 @@ pub fn region(s: Scheme, w: Window) -> Arc<Vec<Window>> {
     type Key = (Scheme, [u64; 4]);
     static CACHE: OnceLock<Mutex<HashMap<Key, Arc<Vec<Window>>>>> = OnceLock::new();
     let key = (s, [w.x0, w.x1, w.y0, w.y1].map(f64::to_bits));
-    let mut cache = CACHE.get_or_init(Default::default).lock().unwrap_or_else(|e| e.into_inner());
+    let mut cache = CACHE
+        .get_or_init(Default::default)
+        .lock()
+        .unwrap_or_else(|e| e.into_inner());
     if let Some(r) = cache.get(&key) {
         return r.clone();
     }
     if cache.len() > 64 {
         cache.clear();
     }
-    let runs = Arc::new(stable_runs(&s.characteristic(), w, REGION_CELLS, REGION_CELLS));
+    let runs = Arc::new(stable_runs(
+        &s.characteristic(),
+        w,
+        REGION_CELLS,
+        REGION_CELLS,
+    ));
     cache.insert(key, runs.clone());
     runs
 }

@@ -9,7 +9,9 @@ use super::{Kind, Observable, ParamSpec, Params, Scale, Scene, SceneSpec, Series
 use crate::numerics::Complex;
 use crate::render::Figure;
 use crate::stability::model_problem::{exact, Trajectory};
-use crate::stability::oscillator::{eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius};
+use crate::stability::oscillator::{
+    eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius,
+};
 use crate::stability::region::{is_stable, max_root_modulus};
 use crate::stability::{CharPoly, Scheme};
 use std::collections::VecDeque;
@@ -42,7 +44,12 @@ static PARAMS: [ParamSpec; 5] = [
         unit: "1/time",
         default: "-1",
         help: "Real part of alpha in dx/dt = alpha x: decay (< 0) or growth (> 0).",
-        kind: Kind::Range { min: -20.0, max: 20.0, scale: Scale::Linear, integer: false },
+        kind: Kind::Range {
+            min: -20.0,
+            max: 20.0,
+            scale: Scale::Linear,
+            integer: false,
+        },
     },
     ParamSpec {
         name: "alpha_im",
@@ -50,7 +57,12 @@ static PARAMS: [ParamSpec; 5] = [
         unit: "1/time",
         default: "2",
         help: "Imaginary part of alpha: the oscillation frequency of the exact solution.",
-        kind: Kind::Range { min: -20.0, max: 20.0, scale: Scale::Linear, integer: false },
+        kind: Kind::Range {
+            min: -20.0,
+            max: 20.0,
+            scale: Scale::Linear,
+            integer: false,
+        },
     },
     ParamSpec {
         name: "dt",
@@ -58,7 +70,12 @@ static PARAMS: [ParamSpec; 5] = [
         unit: "time",
         default: "0.5",
         help: "The time step: z = alpha dt moves along a ray as dt grows.",
-        kind: Kind::Range { min: 1e-3, max: 10.0, scale: Scale::Log, integer: false },
+        kind: Kind::Range {
+            min: 1e-3,
+            max: 10.0,
+            scale: Scale::Log,
+            integer: false,
+        },
     },
     ParamSpec {
         name: "omega_dt",
@@ -66,7 +83,12 @@ static PARAMS: [ParamSpec; 5] = [
         unit: "",
         default: "1",
         help: "Oscillator x'' = -Omega^2 x under leapfrog/Verlet: stable up to Omega dt = 2.",
-        kind: Kind::Range { min: 0.0, max: 3.0, scale: Scale::Linear, integer: false },
+        kind: Kind::Range {
+            min: 0.0,
+            max: 3.0,
+            scale: Scale::Linear,
+            integer: false,
+        },
     },
 ];
 
@@ -110,10 +132,20 @@ impl Stability {
                 let cp = scheme.characteristic();
                 let trajectory = Trajectory::new(&cp, z);
                 let history = VecDeque::from([(0, trajectory.current())]);
-                Track { scheme, cp, trajectory, history }
+                Track {
+                    scheme,
+                    cp,
+                    trajectory,
+                    history,
+                }
             })
             .collect();
-        Stability { tracks, alpha, dt, omega_dt: p.number("omega_dt") }
+        Stability {
+            tracks,
+            alpha,
+            dt,
+            omega_dt: p.number("omega_dt"),
+        }
     }
 
     fn z(&self) -> Complex {
@@ -131,7 +163,10 @@ impl Scene for Stability {
                 Ok(x) => x,
                 Err(why) => {
                     let g = max_root_modulus(&t.cp, z);
-                    let reason = format!("{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)", t.scheme.label());
+                    let reason = format!(
+                        "{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)",
+                        t.scheme.label()
+                    );
                     failure.get_or_insert(reason);
                     t.trajectory.current()
                 }
@@ -153,15 +188,39 @@ impl Scene for Stability {
         for t in &self.tracks {
             let (n, l) = (t.scheme.name(), t.scheme.label());
             let g = geometry::of(t.scheme);
-            out.push(Observable::new(format!("amplification_{n}"), format!("{l}: |R(z)| (max |zeta|)"), max_root_modulus(&t.cp, z)));
-            out.push(Observable::new(format!("stable_{n}"), format!("{l}: stable (1) or not (0)"), is_stable(&t.cp, z) as u8 as f64));
-            out.push(Observable::new(format!("real_intercept_{n}"), format!("{l}: real-axis intercept"), g.real_intercept.unwrap_or(f64::NEG_INFINITY)));
-            out.push(Observable::new(format!("imag_extent_{n}"), format!("{l}: imaginary-axis extent"), g.imag_extent.unwrap_or(f64::INFINITY)));
+            out.push(Observable::new(
+                format!("amplification_{n}"),
+                format!("{l}: |R(z)| (max |zeta|)"),
+                max_root_modulus(&t.cp, z),
+            ));
+            out.push(Observable::new(
+                format!("stable_{n}"),
+                format!("{l}: stable (1) or not (0)"),
+                is_stable(&t.cp, z) as u8 as f64,
+            ));
+            out.push(Observable::new(
+                format!("real_intercept_{n}"),
+                format!("{l}: real-axis intercept"),
+                g.real_intercept.unwrap_or(f64::NEG_INFINITY),
+            ));
+            out.push(Observable::new(
+                format!("imag_extent_{n}"),
+                format!("{l}: imaginary-axis extent"),
+                g.imag_extent.unwrap_or(f64::INFINITY),
+            ));
         }
         let [l1, l2] = eigenvalues(leapfrog_amplification_matrix(self.omega_dt, 1.0));
         out.extend([
-            Observable::new("spectral_radius", "Verlet spectral radius max |lambda|", spectral_radius(self.omega_dt)),
-            Observable::new("frequency_ratio", "numerical frequency w / Omega", frequency_ratio(self.omega_dt).unwrap_or(f64::NAN)),
+            Observable::new(
+                "spectral_radius",
+                "Verlet spectral radius max |lambda|",
+                spectral_radius(self.omega_dt),
+            ),
+            Observable::new(
+                "frequency_ratio",
+                "numerical frequency w / Omega",
+                frequency_ratio(self.omega_dt).unwrap_or(f64::NAN),
+            ),
             Observable::new("lambda1_re", "lambda1 re", l1.re),
             Observable::new("lambda1_im", "lambda1 im", l1.im),
             Observable::new("lambda2_re", "lambda2 re", l2.re),
@@ -171,7 +230,11 @@ impl Scene for Stability {
     }
 
     fn series(&self) -> Vec<Series> {
-        let mut out: Vec<Series> = self.tracks.iter().map(|t| boundary_series(t.scheme)).collect();
+        let mut out: Vec<Series> = self
+            .tracks
+            .iter()
+            .map(|t| boundary_series(t.scheme))
+            .collect();
         out.push(self.trajectory_series());
         out.push(eigenvalue_series());
         out
@@ -184,7 +247,10 @@ impl Scene for Stability {
     fn drag(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
         match panel {
             // The point z = alpha dt is dragged; dt stays as set, alpha follows.
-            "zplane" => vec![("alpha_re", (x / self.dt).to_string()), ("alpha_im", (y / self.dt).to_string())],
+            "zplane" => vec![
+                ("alpha_re", (x / self.dt).to_string()),
+                ("alpha_im", (y / self.dt).to_string()),
+            ],
             _ => Vec::new(),
         }
     }
@@ -192,7 +258,12 @@ impl Scene for Stability {
 
 impl Stability {
     fn trajectory_series(&self) -> Series {
-        let mut columns = vec!["n".to_string(), "t".into(), "exact_re".into(), "exact_im".into()];
+        let mut columns = vec![
+            "n".to_string(),
+            "t".into(),
+            "exact_re".into(),
+            "exact_im".into(),
+        ];
         for t in &self.tracks {
             columns.push(format!("{}_re", t.scheme.name()));
             columns.push(format!("{}_im", t.scheme.name()));
@@ -210,7 +281,11 @@ impl Stability {
                 row
             })
             .collect();
-        Series { name: "trajectory".into(), columns, rows }
+        Series {
+            name: "trajectory".into(),
+            columns,
+            rows,
+        }
     }
 }
 
@@ -219,7 +294,12 @@ fn boundary_series(scheme: Scheme) -> Series {
         .locus
         .iter()
         .enumerate()
-        .flat_map(|(b, branch)| branch.iter().flatten().map(move |(th, z)| vec![b as f64, *th, z.re, z.im]))
+        .flat_map(|(b, branch)| {
+            branch
+                .iter()
+                .flatten()
+                .map(move |(th, z)| vec![b as f64, *th, z.re, z.im])
+        })
         .collect();
     Series {
         name: format!("boundary_{}", scheme.name()),
@@ -239,7 +319,15 @@ fn eigenvalue_series() -> Series {
         .collect();
     Series {
         name: "eigenvalues".into(),
-        columns: ["omega_dt", "lambda1_re", "lambda1_im", "lambda2_re", "lambda2_im"].map(String::from).to_vec(),
+        columns: [
+            "omega_dt",
+            "lambda1_re",
+            "lambda1_im",
+            "lambda2_re",
+            "lambda2_im",
+        ]
+        .map(String::from)
+        .to_vec(),
         rows,
     }
 }
