@@ -107,6 +107,9 @@ mod cli {
                 notes.push(note);
             }
         }
+        for n in &notes {
+            eprintln!("note: {n}");
+        }
         let mut run = Run::new(spec, params);
         run.advance(steps);
         Ok((run, notes))
@@ -121,9 +124,6 @@ mod cli {
                 format,
             } => {
                 let (run, notes) = prepare(&scene, &set, steps)?;
-                for n in &notes {
-                    eprintln!("note: {n}");
-                }
                 let report = run.report(notes);
                 let text = match format {
                     Format::Json => format!("{}\n", report.to_json()),
@@ -139,10 +139,7 @@ mod cli {
                 width,
                 height,
             } => {
-                let (run, notes) = prepare(&scene, &set, steps)?;
-                for n in &notes {
-                    eprintln!("note: {n}");
-                }
+                let (run, _) = prepare(&scene, &set, steps)?;
                 native::save(&run.figure(), &out, (width, height)).map_err(Usage)?;
                 if let Some(msg) = run.divergence_message() {
                     eprintln!("{msg}");

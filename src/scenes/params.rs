@@ -86,7 +86,101 @@ impl fmt::Display for ParamError {
     }
 }
 
+/// Const builders, so a scene's parameter table reads as a table:
+/// `ParamSpec::number("dt", "time step", "0.5", 1e-3, 10.0).log().unit("time").help("...")`.
 impl ParamSpec {
+    const fn base(
+        name: &'static str,
+        label: &'static str,
+        default: &'static str,
+        kind: Kind,
+    ) -> Self {
+        ParamSpec {
+            name,
+            label,
+            unit: "",
+            default,
+            help: "",
+            kind,
+        }
+    }
+
+    pub const fn number(
+        name: &'static str,
+        label: &'static str,
+        default: &'static str,
+        min: f64,
+        max: f64,
+    ) -> Self {
+        Self::base(
+            name,
+            label,
+            default,
+            Kind::Range {
+                min,
+                max,
+                scale: Scale::Linear,
+                integer: false,
+            },
+        )
+    }
+
+    pub const fn integer(
+        name: &'static str,
+        label: &'static str,
+        default: &'static str,
+        min: f64,
+        max: f64,
+    ) -> Self {
+        Self::base(
+            name,
+            label,
+            default,
+            Kind::Range {
+                min,
+                max,
+                scale: Scale::Linear,
+                integer: true,
+            },
+        )
+    }
+
+    pub const fn choice(
+        name: &'static str,
+        label: &'static str,
+        default: &'static str,
+        options: &'static [(&'static str, &'static str)],
+    ) -> Self {
+        Self::base(name, label, default, Kind::Choice { options })
+    }
+
+    pub const fn set(
+        name: &'static str,
+        label: &'static str,
+        default: &'static str,
+        options: &'static [(&'static str, &'static str)],
+    ) -> Self {
+        Self::base(name, label, default, Kind::Set { options })
+    }
+
+    /// A logarithmic slider (numbers only).
+    pub const fn log(mut self) -> Self {
+        if let Kind::Range { ref mut scale, .. } = self.kind {
+            *scale = Scale::Log;
+        }
+        self
+    }
+
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = unit;
+        self
+    }
+
+    pub const fn help(mut self, help: &'static str) -> Self {
+        self.help = help;
+        self
+    }
+
     /// What the parameter accepts, in words, for messages.
     pub fn accepted(&self) -> String {
         match &self.kind {
@@ -285,39 +379,9 @@ mod tests {
     use super::*;
 
     static SPECS: [ParamSpec; 3] = [
-        ParamSpec {
-            name: "dt",
-            label: "time step",
-            unit: "",
-            default: "0.1",
-            help: "",
-            kind: Kind::Range {
-                min: 1e-3,
-                max: 10.0,
-                scale: Scale::Log,
-                integer: false,
-            },
-        },
-        ParamSpec {
-            name: "mode",
-            label: "mode",
-            unit: "",
-            default: "a",
-            help: "",
-            kind: Kind::Choice {
-                options: &[("a", "A"), ("b", "B")],
-            },
-        },
-        ParamSpec {
-            name: "pick",
-            label: "pick",
-            unit: "",
-            default: "x",
-            help: "",
-            kind: Kind::Set {
-                options: &[("x", "X"), ("y", "Y"), ("z", "Z")],
-            },
-        },
+        ParamSpec::number("dt", "time step", "0.1", 1e-3, 10.0).log(),
+        ParamSpec::choice("mode", "mode", "a", &[("a", "A"), ("b", "B")]),
+        ParamSpec::set("pick", "pick", "x", &[("x", "X"), ("y", "Y"), ("z", "Z")]),
     ];
 
     #[test]

@@ -5,7 +5,7 @@
 mod figure;
 mod geometry;
 
-use super::{Kind, Observable, ParamSpec, Params, Scale, Scene, SceneSpec, Series};
+use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::numerics::Complex;
 use crate::render::Figure;
 use crate::stability::model_problem::{exact, Trajectory};
@@ -30,66 +30,20 @@ const SCHEMES: &[(&str, &str)] = &[
 ];
 
 static PARAMS: [ParamSpec; 5] = [
-    ParamSpec {
-        name: "scheme",
-        label: "schemes",
-        unit: "",
-        default: "euler,ab2,rk4",
-        help: "Schemes whose stability regions and trajectories are shown.",
-        kind: Kind::Set { options: SCHEMES },
-    },
-    ParamSpec {
-        name: "alpha_re",
-        label: "Re alpha",
-        unit: "1/time",
-        default: "-1",
-        help: "Real part of alpha in dx/dt = alpha x: decay (< 0) or growth (> 0).",
-        kind: Kind::Range {
-            min: -20.0,
-            max: 20.0,
-            scale: Scale::Linear,
-            integer: false,
-        },
-    },
-    ParamSpec {
-        name: "alpha_im",
-        label: "Im alpha",
-        unit: "1/time",
-        default: "2",
-        help: "Imaginary part of alpha: the oscillation frequency of the exact solution.",
-        kind: Kind::Range {
-            min: -20.0,
-            max: 20.0,
-            scale: Scale::Linear,
-            integer: false,
-        },
-    },
-    ParamSpec {
-        name: "dt",
-        label: "time step dt",
-        unit: "time",
-        default: "0.5",
-        help: "The time step: z = alpha dt moves along a ray as dt grows.",
-        kind: Kind::Range {
-            min: 1e-3,
-            max: 10.0,
-            scale: Scale::Log,
-            integer: false,
-        },
-    },
-    ParamSpec {
-        name: "omega_dt",
-        label: "Omega dt",
-        unit: "",
-        default: "1",
-        help: "Oscillator x'' = -Omega^2 x under leapfrog/Verlet: stable up to Omega dt = 2.",
-        kind: Kind::Range {
-            min: 0.0,
-            max: 3.0,
-            scale: Scale::Linear,
-            integer: false,
-        },
-    },
+    ParamSpec::set("scheme", "schemes", "euler,ab2,rk4", SCHEMES)
+        .help("Schemes whose stability regions and trajectories are shown."),
+    ParamSpec::number("alpha_re", "Re alpha", "-1", -20.0, 20.0)
+        .unit("1/time")
+        .help("Real part of alpha in dx/dt = alpha x: decay (< 0) or growth (> 0)."),
+    ParamSpec::number("alpha_im", "Im alpha", "2", -20.0, 20.0)
+        .unit("1/time")
+        .help("Imaginary part of alpha: the oscillation frequency of the exact solution."),
+    ParamSpec::number("dt", "time step dt", "0.5", 1e-3, 10.0)
+        .log()
+        .unit("time")
+        .help("The time step: z = alpha dt moves along a ray as dt grows."),
+    ParamSpec::number("omega_dt", "Omega dt", "1", 0.0, 3.0)
+        .help("Oscillator x'' = -Omega^2 x under leapfrog/Verlet: stable up to Omega dt = 2."),
 ];
 
 pub const SPEC: SceneSpec = SceneSpec {
