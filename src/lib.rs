@@ -2,7 +2,9 @@
 //! as scenes students can run. The physics is pure Rust and never knows it
 //! runs in a browser; only `web` touches the browser.
 
+pub mod integrators;
 pub mod numerics;
+pub mod problems;
 pub mod render;
 pub mod scenes;
 pub mod stability;

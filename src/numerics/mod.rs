@@ -5,6 +5,8 @@
 //! the same bits natively and in WebAssembly.
 
 pub mod complex;
+pub mod fit;
+pub mod linalg;
 pub mod poly;
 
 pub use complex::Complex;

@@ -1,0 +1,142 @@
+//! Explicit multistep schemes on y = (x, v): Adams-Bashforth 2 and 3 (notes
+//! Example 1.2) and the two-step leapfrog y^{n+1} = y^{n-1} + 2 dt f(y^n).
+//! Each is started by a stated one-step scheme whose local error does not
+//! spoil its order: AB2 and the two-step leapfrog by Heun's RK2, AB3 by
+//! Kutta's RK3. The start-up steps are the first calls of `step`, so t
+//! advances by dt per call from the first one.
+
+use super::explicit::{butcher_step, FirstOrder};
+use super::infos;
+use super::problem::{rhs, Problem};
+use super::scheme::{finite, Integrator, SchemeInfo, StepError};
+use crate::stability::runge_kutta::{ButcherTableau, HEUN_RK2, KUTTA_RK3};
+
+/// y^{n+1} = y^n + dt sum_j beta_j f^{n-j}.
+pub struct AdamsBashforth {
+    info: &'static SchemeInfo,
+    beta: &'static [f64],
+    starter: &'static ButcherTableau,
+    s: FirstOrder,
+    /// f at the last k points, newest first.
+    history: Vec<Vec<f64>>,
+    taken: usize,
+}
+
+impl AdamsBashforth {
+    pub fn ab2() -> Self {
+        Self::new(&infos::AB2, &[1.5, -0.5], &HEUN_RK2)
+    }
+
+    pub fn ab3() -> Self {
+        Self::new(
+            &infos::AB3,
+            &[23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0],
+            &KUTTA_RK3,
+        )
+    }
+
+    fn new(
+        info: &'static SchemeInfo,
+        beta: &'static [f64],
+        starter: &'static ButcherTableau,
+    ) -> Self {
+        AdamsBashforth {
+            info,
+            beta,
+            starter,
+            s: FirstOrder::default(),
+            history: Vec::new(),
+            taken: 0,
+        }
+    }
+
+    /// Evaluates f at the current point into the oldest slot, making it the newest.
+    fn record(&mut self, p: &dyn Problem) {
+        self.history.rotate_right(1);
+        rhs(p, &self.s.y, self.s.t, &mut self.history[0]);
+    }
+}
+
+impl Integrator for AdamsBashforth {
+    fn info(&self) -> &'static SchemeInfo {
+        self.info
+    }
+
+    fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
+        self.s = FirstOrder::new(x0, v0, dt);
+        self.history = vec![vec![0.0; self.s.y.len()]; self.beta.len()];
+        self.taken = 0;
+        self.record(p);
+        Ok(())
+    }
+
+    fn step(&mut self, p: &dyn Problem) -> Result<(), StepError> {
+        if self.taken + 1 < self.beta.len() {
+            butcher_step(p, self.starter, &mut self.s);
+        } else {
+            for (j, b) in self.beta.iter().enumerate() {
+                for (y, f) in self.s.y.iter_mut().zip(&self.history[j]) {
+                    *y += self.s.dt * b * f;
+                }
+            }
+            self.s.t += self.s.dt;
+        }
+        self.taken += 1;
+        finite(&self.s.y)?;
+        self.record(p);
+        Ok(())
+    }
+
+    fn state(&self) -> (f64, &[f64], &[f64]) {
+        self.s.state()
+    }
+}
+
+/// y^{n+1} = y^{n-1} + 2 dt f(y^n): registers y^{n-1}, y^n and f (3N).
+#[derive(Default)]
+pub struct TwoStepLeapfrog {
+    s: FirstOrder,
+    previous: Vec<f64>,
+    f: Vec<f64>,
+    taken: usize,
+}
+
+impl Integrator for TwoStepLeapfrog {
+    fn info(&self) -> &'static SchemeInfo {
+        &infos::TWO_STEP_LEAPFROG
+    }
+
+    fn start(
+        &mut self,
+        _p: &dyn Problem,
+        x0: &[f64],
+        v0: &[f64],
+        dt: f64,
+    ) -> Result<(), StepError> {
+        self.s = FirstOrder::new(x0, v0, dt);
+        self.previous = self.s.y.clone();
+        self.f = vec![0.0; self.s.y.len()];
+        self.taken = 0;
+        Ok(())
+    }
+
+    fn step(&mut self, p: &dyn Problem) -> Result<(), StepError> {
+        if self.taken == 0 {
+            self.previous.copy_from_slice(&self.s.y);
+            butcher_step(p, &HEUN_RK2, &mut self.s);
+        } else {
+            rhs(p, &self.s.y, self.s.t, &mut self.f);
+            for i in 0..self.f.len() {
+                self.previous[i] += 2.0 * self.s.dt * self.f[i];
+            }
+            std::mem::swap(&mut self.previous, &mut self.s.y);
+            self.s.t += self.s.dt;
+        }
+        self.taken += 1;
+        finite(&self.s.y)
+    }
+
+    fn state(&self) -> (f64, &[f64], &[f64]) {
+        self.s.state()
+    }
+}
