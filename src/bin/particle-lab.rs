@@ -112,6 +112,9 @@ mod cli {
         }
         let mut run = Run::new(spec, params);
         run.advance(steps);
+        // Sweeps (convergence, work-precision, reversibility) run to the end.
+        let origin = std::time::Instant::now();
+        run.finish_work(&|| origin.elapsed().as_secs_f64() * 1e3);
         Ok((run, notes))
     }
 

@@ -7,6 +7,7 @@
 //! scene's module re-implements any of it.
 
 pub mod params;
+pub mod integrators;
 pub mod query;
 pub mod run;
 pub mod stability;
@@ -52,6 +53,13 @@ pub trait Scene {
     fn observables(&self) -> Vec<Observable>;
     fn series(&self) -> Vec<Series>;
     fn figure(&self) -> Figure;
+    /// Background work (sweeps over dt or N), done in slices of about
+    /// `budget_ms` so a page stays responsive; `clock` gives milliseconds.
+    /// Returns the fraction done while work remains, None when there is none.
+    fn work(&mut self, _clock: &dyn Fn() -> f64, _budget_ms: f64) -> Option<f64> {
+        None
+    }
+
     /// A drag at data point (x, y) of panel `panel`: the parameter changes it
     /// asks for, as raw values (none by default).
     fn drag(&self, _panel: &str, _x: f64, _y: f64) -> Vec<(&'static str, String)> {
@@ -73,7 +81,7 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 1] = [stability::SPEC];
+    static SCENES: [SceneSpec; 2] = [stability::SPEC, integrators::SPEC];
     &SCENES
 }
 

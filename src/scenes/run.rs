@@ -65,6 +65,16 @@ impl Run {
         }
     }
 
+    /// A slice of background work: the fraction done, None when all is done.
+    pub fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
+        self.scene.work(clock, budget_ms)
+    }
+
+    /// All background work, to the end (the CLI and the tests).
+    pub fn finish_work(&mut self, clock: &dyn Fn() -> f64) {
+        while self.work(clock, 1e9).is_some() {}
+    }
+
     pub fn observables(&self) -> Vec<Observable> {
         self.scene.observables()
     }

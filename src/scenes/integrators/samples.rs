@@ -1,0 +1,69 @@
+//! Time samples of every track, thinned as they grow so that a long run
+//! keeps a bounded, evenly spread history.
+
+use crate::scenes::Series;
+
+/// Samples kept at most; past that every other one is dropped and the
+/// stride doubles.
+const KEEP: usize = 4096;
+
+pub struct Samples {
+    stride: u64,
+    /// (t, per track [energy error, portrait x, portrait y, area ratio]).
+    pub rows: Vec<(f64, Vec<[f64; 4]>)>,
+    tracks: usize,
+}
+
+impl Samples {
+    pub fn new(tracks: usize) -> Self {
+        Samples { stride: 1, rows: Vec::new(), tracks }
+    }
+
+    pub fn push(&mut self, step: u64, t: f64, row: Vec<[f64; 4]>) {
+        if step % self.stride != 0 {
+            return;
+        }
+        self.rows.push((t, row));
+        if self.rows.len() > KEEP {
+            let kept = std::mem::take(&mut self.rows).into_iter().step_by(2).collect();
+            self.rows = kept;
+            self.stride *= 2;
+        }
+    }
+
+    /// The column `k` of track `i` against t.
+    pub fn column(&self, i: usize, k: usize) -> Vec<(f64, f64)> {
+        self.rows.iter().map(|(t, r)| (*t, r[i][k])).collect()
+    }
+
+    /// The portrait of track `i`.
+    pub fn portrait(&self, i: usize) -> Vec<(f64, f64)> {
+        self.rows.iter().map(|(_, r)| (r[i][1], r[i][2])).collect()
+    }
+
+    pub fn series(&self, names: &[&str]) -> Vec<Series> {
+        let table = |name: &str, cols: &[(usize, &str)]| {
+            let mut columns = vec!["t".to_string()];
+            for n in names {
+                columns.extend(cols.iter().map(|(_, c)| format!("{n}_{c}")));
+            }
+            let rows = self
+                .rows
+                .iter()
+                .map(|(t, r)| {
+                    let mut row = vec![*t];
+                    for track in r.iter().take(self.tracks) {
+                        row.extend(cols.iter().map(|(k, _)| track[*k]));
+                    }
+                    row
+                })
+                .collect();
+            Series { name: name.into(), columns, rows }
+        };
+        vec![
+            table("energy", &[(0, "energy_error")]),
+            table("portrait", &[(1, "px"), (2, "py")]),
+            table("area", &[(3, "area_ratio")]),
+        ]
+    }
+}
