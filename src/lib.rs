@@ -2,6 +2,7 @@
 //! as scenes students can run. The physics is pure Rust and never knows it
 //! runs in a browser; only `web` touches the browser.
 
+pub mod bench;
 pub mod integrators;
 pub mod numerics;
 pub mod problems;

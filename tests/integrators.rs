@@ -201,7 +201,7 @@ fn symplectic_schemes_preserve_phase_space_area_and_euler_does_not() {
     let kepler = Kepler { eccentricity: 0.5 };
     let ratio = |name: &str| {
         let make = || scheme(name);
-        let mut l = PhaseLoop::new(&kepler, &make, 0.01, 64, 1e-4).unwrap();
+        let mut l = PhaseLoop::new(&kepler, &make, 0.01, 64, 1e-6).unwrap();
         for _ in 0..2000 {
             l.step(&kepler).unwrap();
         }
@@ -209,7 +209,7 @@ fn symplectic_schemes_preserve_phase_space_area_and_euler_does_not() {
     };
     for name in ["velocity_verlet", "position_verlet", "leapfrog"] {
         let r = ratio(name);
-        assert!((r - 1.0).abs() < 1e-3, "{name}: area ratio {r}");
+        assert!((r - 1.0).abs() < 1e-4, "{name}: area ratio {r}");
     }
     let r = ratio("euler");
     assert!((r - 1.0).abs() > 0.1, "Euler area ratio {r}");

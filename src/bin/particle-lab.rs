@@ -12,6 +12,7 @@ fn main() {
 #[cfg(not(target_arch = "wasm32"))]
 mod cli {
     use clap::{Parser, Subcommand, ValueEnum};
+    use particle_lab::bench;
     use particle_lab::render::native;
     use particle_lab::scenes::{self, Params, Run};
     use std::path::PathBuf;
@@ -31,6 +32,12 @@ mod cli {
     enum Format {
         Json,
         Csv,
+    }
+
+    #[derive(Clone, Copy, ValueEnum)]
+    enum BenchFormat {
+        Text,
+        Json,
     }
 
     #[derive(Subcommand)]
@@ -59,6 +66,12 @@ mod cli {
             width: u32,
             #[arg(long, default_value_t = 720)]
             height: u32,
+        },
+        /// Print a performance table (all of them without a name).
+        Bench {
+            name: Option<String>,
+            #[arg(long, value_enum, default_value = "text")]
+            format: BenchFormat,
         },
         /// List the scenes and their parameters.
         List,
@@ -148,6 +161,22 @@ mod cli {
                     eprintln!("{msg}");
                 }
                 eprintln!("wrote {}", out.display());
+            }
+            Command::Bench { name, format } => {
+                let names: Vec<&str> = match &name {
+                    Some(n) => vec![n.as_str()],
+                    None => bench::NAMES.to_vec(),
+                };
+                let origin = std::time::Instant::now();
+                let clock = || origin.elapsed().as_secs_f64() * 1e3;
+                for n in names {
+                    let table = bench::by_name(n, &clock)
+                        .ok_or_else(|| Usage(format!("unknown benchmark '{n}'; known: {}", bench::NAMES.join(", "))))?;
+                    match format {
+                        BenchFormat::Text => write_stdout(&table.to_text()),
+                        BenchFormat::Json => write_stdout(&format!("{}\n", table.to_json())),
+                    }
+                }
             }
             Command::List => {
                 for s in scenes::registry() {

@@ -172,15 +172,18 @@ impl PhaseLoop {
         self.members.iter_mut().try_for_each(|m| m.step(p))
     }
 
-    /// The summed projected area (shoelace formula per plane).
+    /// The summed projected area (shoelace formula per plane), with the
+    /// loop shifted to its first vertex: the area is ~radius^2 while the
+    /// coordinates are ~1, and unshifted the terms would cancel to noise.
     pub fn area(&self) -> f64 {
         let n = self.members.first().map_or(0, |m| m.state().1.len());
         (0..n)
             .map(|i| {
+                let origin = self.members.first().map_or((0.0, 0.0), |m| (m.state().1[i], m.state().2[i]));
                 let pts: Vec<(f64, f64)> = self
                     .members
                     .iter()
-                    .map(|m| (m.state().1[i], m.state().2[i]))
+                    .map(|m| (m.state().1[i] - origin.0, m.state().2[i] - origin.1))
                     .collect();
                 let k = pts.len();
                 0.5 * (0..k)

@@ -17,6 +17,8 @@ use web_sys::{Element, HtmlCanvasElement, HtmlInputElement, MouseEvent};
 /// A URL may ask for this many steps at the most (replayed on load).
 const MAX_REPLAY: u64 = 1_000_000;
 const MAX_SPEED: u64 = 1000;
+/// Milliseconds of background work per animation frame.
+const SLICE_MS: f64 = 12.0;
 
 pub struct Host {
     spec: &'static SceneSpec,
@@ -29,6 +31,7 @@ pub struct Host {
     readouts: Element,
     status: Element,
     notices: Element,
+    progress: Element,
     play: Element,
     speed_input: HtmlInputElement,
     share: HtmlInputElement,
@@ -87,6 +90,14 @@ pub fn mount(
     attr(&status, "role", "alert");
     show(&status, false);
     append(&page, &status);
+    let progress = el("div", "progress", "");
+    attr(&progress, "id", "progress");
+    attr(&progress, "role", "progressbar");
+    attr(&progress, "aria-valuemin", "0");
+    attr(&progress, "aria-valuemax", "100");
+    append(&progress, &el("div", "bar", ""));
+    append(&progress, &el("span", "label", ""));
+    show(&progress, false);
 
     let canvas: HtmlCanvasElement = typed("canvas", "figure");
     canvas.set_id("figure");
@@ -97,6 +108,7 @@ pub fn mount(
     let body = el("div", "scene-body", "");
     let main_col = el("div", "main-col", "");
     append(&body, &main_col);
+    append(&main_col, &progress);
     append(&main_col, &stage);
 
     let toolbar = el("div", "toolbar", "");
@@ -148,6 +160,7 @@ pub fn mount(
         readouts,
         status,
         notices,
+        progress,
         play: play.clone(),
         speed_input,
         share,
@@ -359,9 +372,36 @@ impl Host {
                 self.update_url();
             }
         }
+        self.background_work();
         if self.dirty {
             self.dirty = false;
             self.render();
+        }
+    }
+
+    /// A slice of the scene's background sweeps (about 12 ms, so the page
+    /// keeps its frame rate), with the progress shown.
+    fn background_work(&mut self) {
+        let perf = window().performance();
+        let clock = || perf.as_ref().map_or(0.0, |p| p.now());
+        match self.run.work(&clock, SLICE_MS) {
+            Some(done) => {
+                let pct = format!("{:.0}", 100.0 * done);
+                attr(&self.progress, "aria-valuenow", &pct);
+                if let Some(bar) = self.progress.first_element_child() {
+                    attr(&bar, "style", &format!("width: {pct}%"));
+                }
+                if let Some(label) = self.progress.last_element_child() {
+                    label.set_text_content(Some(&format!("computing the sweep: {pct}%")));
+                }
+                show(&self.progress, true);
+                self.dirty = true;
+            }
+            None if !self.progress.has_attribute("hidden") => {
+                show(&self.progress, false);
+                self.dirty = true;
+            }
+            None => {}
         }
     }
 

@@ -26,6 +26,10 @@ pub fn start() {
 /// Mounts what `search` (a URL query) asks for into `root`.
 pub fn mount_from_query(root: &web_sys::Element, search: &str) -> Option<host::Shared> {
     let pairs = query::parse(search);
+    if let Some((_, name)) = pairs.iter().find(|(k, _)| k == "bench") {
+        bench_page(root, name);
+        return None;
+    }
     let scene = pairs
         .iter()
         .rev()
@@ -46,6 +50,23 @@ pub fn mount_from_query(root: &web_sys::Element, search: &str) -> Option<host::S
             None
         }
     }
+}
+
+/// `?bench=NAME`: runs the same benchmark as `particle-lab bench NAME`, in
+/// wasm, and shows its table (and its JSON in `data-json`, for scripts/bench).
+fn bench_page(root: &web_sys::Element, name: &str) {
+    let perf = dom::window().performance();
+    let clock = || perf.as_ref().map_or(0.0, |p| p.now());
+    let out = dom::el("pre", "bench", "");
+    dom::attr(&out, "id", "bench-output");
+    match crate::bench::by_name(name, &clock) {
+        Some(table) => {
+            out.set_text_content(Some(&table.to_text()));
+            dom::attr(&out, "data-json", &table.to_json().to_string());
+        }
+        None => out.set_text_content(Some(&format!("unknown benchmark '{name}'; known: {}", crate::bench::NAMES.join(", ")))),
+    }
+    dom::append(root, &out);
 }
 
 /// Panics on purpose, so the end-to-end tests can see the error banner.

@@ -74,11 +74,12 @@ pub const SPEC: SceneSpec = SceneSpec {
 /// Members of the loop of initial conditions carried for the area view.
 const LOOP_POINTS: usize = 64;
 /// Its radius, relative to the size of the initial state. The flow shears
-/// the loop into a filament: a large loop then feels the nonlinearity, a
-/// tiny one's width reaches round-off. At 1e-4 the measured ratio of an
-/// area-preserving scheme stays within ~1e-4 of 1 for tens of Kepler orbits
-/// and degrades to ~1e-3 by a few hundred, for every scheme alike.
-const LOOP_RADIUS: f64 = 1e-4;
+/// the loop into a filament: a large loop then feels the nonlinearity, and
+/// chords across the curved filament lose area; a tiny loop's width
+/// eventually reaches round-off. Measured at 1e-6 on Kepler (e = 0.5,
+/// dt = 0.01): area-preserving schemes stay within 1.5e-5 of 1 for 8 orbits
+/// and within 1e-3 for 30, every scheme alike; on the oscillator, 1e-10.
+const LOOP_RADIUS: f64 = 1e-6;
 /// A state beyond this size counts as blown up.
 const BLOW_UP: f64 = 1e100;
 

@@ -1,0 +1,49 @@
+//! Work against precision on Kepler (e = 0.5) to t = 100: for each scheme
+//! and step count, the error against the exact solution, the force
+//! evaluations and the wall time per run.
+
+use super::{time_per_run, Table};
+use crate::integrators::experiments::{reference, work_point, REFERENCE_STEPS};
+use crate::integrators::{build, infos};
+use crate::problems::Kepler;
+
+pub const T_FINAL: f64 = 100.0;
+pub const STEPS: [u64; 4] = [2_000, 8_000, 32_000, 128_000];
+/// Timing: batches of at least this many milliseconds, the fastest of BATCHES.
+const BATCH_MS: f64 = 5.0;
+const BATCHES: u32 = 4;
+
+pub fn integrators(clock: &dyn Fn() -> f64) -> Table {
+    let p = Kepler { eccentricity: 0.5 };
+    let r = reference(&p, T_FINAL, REFERENCE_STEPS);
+    let mut rows = Vec::new();
+    let mut total_ms = 0.0;
+    for info in infos::ALL {
+        for &steps in &STEPS {
+            let mut s = build(info.name, 8).expect("a known scheme");
+            let Ok(w) = work_point(&p, s.as_mut(), steps, T_FINAL, &r, clock) else {
+                rows.push(vec![info.name.into(), steps.to_string(), "failed".into(), "".into(), "".into(), "".into()]);
+                continue;
+            };
+            let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
+                let mut s = build(info.name, 8).expect("a known scheme");
+                let _ = work_point(&p, s.as_mut(), steps, T_FINAL, &r, clock);
+            });
+            total_ms += ms;
+            rows.push(vec![
+                info.name.into(),
+                steps.to_string(),
+                format!("{:.3e}", w.error),
+                w.forces.to_string(),
+                format!("{ms:.3}"),
+                format!("{:.1}", ms * 1e6 / steps as f64),
+            ]);
+        }
+    }
+    Table {
+        title: format!("integrators: Kepler e = 0.5 to t = {T_FINAL}, error against work"),
+        columns: vec!["scheme", "steps", "error", "force evals", "ms/run", "ns/step"],
+        rows,
+        total_ms,
+    }
+}

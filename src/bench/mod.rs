@@ -1,0 +1,71 @@
+//! Benchmarks shared by `particle-lab bench` and the bench page in
+//! Chromium: the same code, the same table, so wasm and native are compared
+//! side by side. Timing goes through an injected millisecond clock.
+
+mod integrators;
+
+pub use integrators::integrators;
+
+use serde_json::{json, Value};
+
+/// A benchmark's result table.
+pub struct Table {
+    pub title: String,
+    pub columns: Vec<&'static str>,
+    pub rows: Vec<Vec<String>>,
+    /// Total milliseconds measured, the figure compared across targets.
+    pub total_ms: f64,
+}
+
+impl Table {
+    /// Aligned text, for a terminal and a <pre>.
+    pub fn to_text(&self) -> String {
+        let widths: Vec<usize> = (0..self.columns.len())
+            .map(|c| self.rows.iter().map(|r| r[c].len()).chain([self.columns[c].len()]).max().unwrap_or(0))
+            .collect();
+        let line = |cells: Vec<&str>| {
+            cells.iter().zip(&widths).map(|(c, w)| format!("{c:>w$}")).collect::<Vec<_>>().join("  ")
+        };
+        let mut out = format!("# {}\n{}\n", self.title, line(self.columns.clone()));
+        for r in &self.rows {
+            out.push_str(&line(r.iter().map(String::as_str).collect()));
+            out.push('\n');
+        }
+        out.push_str(&format!("total measured: {:.1} ms\n", self.total_ms));
+        out
+    }
+
+    pub fn to_json(&self) -> Value {
+        json!({ "title": self.title, "columns": self.columns, "rows": self.rows, "total_ms": self.total_ms })
+    }
+}
+
+/// Milliseconds per run of `f`: runs are grouped in batches of at least
+/// `batch_ms` each, and the fastest of `batches` batch means is kept, which
+/// discards warm-up (V8 tiers code up while it runs) and outliers, and
+/// stays accurate with a coarse browser clock.
+pub fn time_per_run(clock: &dyn Fn() -> f64, batch_ms: f64, batches: u32, mut f: impl FnMut()) -> f64 {
+    let begin = clock();
+    f();
+    let once = (clock() - begin).max(1e-3);
+    let per_batch = ((batch_ms / once).ceil() as u32).max(1);
+    (0..batches)
+        .map(|_| {
+            let b = clock();
+            for _ in 0..per_batch {
+                f();
+            }
+            (clock() - b) / per_batch as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The benchmarks by name.
+pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
+    match name {
+        "integrators" => Some(integrators(clock)),
+        _ => None,
+    }
+}
+
+pub const NAMES: [&str; 1] = ["integrators"];
