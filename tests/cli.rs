@@ -176,3 +176,82 @@ fn figure_writes_svg_and_png() {
     assert_eq!(bad.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn integrators_convergence_reports_fitted_orders() {
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "view=convergence",
+        "--set",
+        "scheme=rk4,velocity_verlet,williamson_rk3",
+    ]);
+    for (name, order) in [
+        ("rk4", 4.0),
+        ("velocity_verlet", 2.0),
+        ("williamson_rk3", 3.0),
+    ] {
+        let fitted = v["observables"][format!("fitted_order_{name}")]
+            .as_f64()
+            .unwrap();
+        assert!((fitted - order).abs() < 0.25, "{name}: fitted {fitted}");
+    }
+    assert_eq!(v["observables"]["sweep_progress"], 1.0);
+    let conv = &v["series"]["convergence"];
+    assert_eq!(conv["columns"][0], "dt");
+    assert_eq!(conv["rows"].as_array().unwrap().len(), 10);
+}
+
+#[test]
+fn integrators_stiff_problem_diverges_for_explicit_euler_with_a_reason() {
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "problem=stiff",
+        "--set",
+        "stiffness=10000",
+        "--set",
+        "scheme=euler,implicit_euler",
+        "--set",
+        "dt=0.1",
+        "--steps",
+        "400",
+    ]);
+    assert_eq!(v["status"], "diverged");
+    assert!(
+        v["reason"].as_str().unwrap().starts_with("explicit Euler:"),
+        "{}",
+        v["reason"]
+    );
+}
+
+#[test]
+fn integrators_work_precision_figure_and_unknown_bench() {
+    let dir = std::env::temp_dir().join(format!("particle-lab-wp-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("wp.svg");
+    let out = cli(&[
+        "figure",
+        "integrators",
+        "--set",
+        "view=work-precision",
+        "--set",
+        "scheme=rk4,euler",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("force evaluations"));
+    std::fs::remove_dir_all(&dir).ok();
+    let bad = cli(&["bench", "nope"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown benchmark 'nope'"));
+}

@@ -1,22 +1,31 @@
 //! Storage declarations measured: a counting allocator records the bytes
 //! an integrator holds after start-up, and that must be the declared words
 //! per degree of freedom (notes sec.6.1: RK4 4N, Williamson 2N).
-//! One test in its own binary, so no other test allocates meanwhile.
+//! One test in its own binary; allocations are counted per thread.
 
 use particle_lab::integrators::{build, infos, Problem};
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicIsize, Ordering};
+use std::cell::Cell;
 
+/// Counts the bytes live on the current thread only: the test harness's
+/// own threads allocate while a test runs.
 struct Counting;
-static LIVE: AtomicIsize = AtomicIsize::new(0);
+
+thread_local! {
+    static LIVE: Cell<isize> = const { Cell::new(0) };
+}
+
+fn live() -> isize {
+    LIVE.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        LIVE.fetch_add(l.size() as isize, Ordering::SeqCst);
+        let _ = LIVE.try_with(|c| c.set(c.get() + l.size() as isize));
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        LIVE.fetch_sub(l.size() as isize, Ordering::SeqCst);
+        let _ = LIVE.try_with(|c| c.set(c.get() - l.size() as isize));
         unsafe { System.dealloc(p, l) }
     }
 }
@@ -51,13 +60,13 @@ fn every_scheme_holds_the_storage_it_declares() {
         let n = if info.jacobian > 0.0 { 40 } else { 20_000 };
         let p = Many(n);
         let (x0, v0) = (vec![1.0; n], vec![0.0; n]);
-        let before = LIVE.load(Ordering::SeqCst);
+        let before = live();
         let mut s = build(info.name, 4).unwrap();
         s.start(&p, &x0, &v0, 0.01).unwrap();
         for _ in 0..5 {
             s.step(&p).unwrap();
         }
-        let held = (LIVE.load(Ordering::SeqCst) - before) as f64 / 8.0;
+        let held = (live() - before) as f64 / 8.0;
         let big_n = 2.0 * n as f64;
         let declared = info.storage * big_n + info.jacobian * big_n * big_n;
         // The integrator's own struct adds a few dozen words; nothing else may.

@@ -22,7 +22,14 @@ pub fn integrators(clock: &dyn Fn() -> f64) -> Table {
         for &steps in &STEPS {
             let mut s = build(info.name, 8).expect("a known scheme");
             let Ok(w) = work_point(&p, s.as_mut(), steps, T_FINAL, &r, clock) else {
-                rows.push(vec![info.name.into(), steps.to_string(), "failed".into(), "".into(), "".into(), "".into()]);
+                rows.push(vec![
+                    info.name.into(),
+                    steps.to_string(),
+                    "failed".into(),
+                    "".into(),
+                    "".into(),
+                    "".into(),
+                ]);
                 continue;
             };
             let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
@@ -42,7 +49,14 @@ pub fn integrators(clock: &dyn Fn() -> f64) -> Table {
     }
     Table {
         title: format!("integrators: Kepler e = 0.5 to t = {T_FINAL}, error against work"),
-        columns: vec!["scheme", "steps", "error", "force evals", "ms/run", "ns/step"],
+        columns: vec![
+            "scheme",
+            "steps",
+            "error",
+            "force evals",
+            "ms/run",
+            "ns/step",
+        ],
         rows,
         total_ms,
     }

@@ -21,10 +21,22 @@ impl Table {
     /// Aligned text, for a terminal and a <pre>.
     pub fn to_text(&self) -> String {
         let widths: Vec<usize> = (0..self.columns.len())
-            .map(|c| self.rows.iter().map(|r| r[c].len()).chain([self.columns[c].len()]).max().unwrap_or(0))
+            .map(|c| {
+                self.rows
+                    .iter()
+                    .map(|r| r[c].len())
+                    .chain([self.columns[c].len()])
+                    .max()
+                    .unwrap_or(0)
+            })
             .collect();
         let line = |cells: Vec<&str>| {
-            cells.iter().zip(&widths).map(|(c, w)| format!("{c:>w$}")).collect::<Vec<_>>().join("  ")
+            cells
+                .iter()
+                .zip(&widths)
+                .map(|(c, w)| format!("{c:>w$}"))
+                .collect::<Vec<_>>()
+                .join("  ")
         };
         let mut out = format!("# {}\n{}\n", self.title, line(self.columns.clone()));
         for r in &self.rows {
@@ -44,7 +56,12 @@ impl Table {
 /// `batch_ms` each, and the fastest of `batches` batch means is kept, which
 /// discards warm-up (V8 tiers code up while it runs) and outliers, and
 /// stays accurate with a coarse browser clock.
-pub fn time_per_run(clock: &dyn Fn() -> f64, batch_ms: f64, batches: u32, mut f: impl FnMut()) -> f64 {
+pub fn time_per_run(
+    clock: &dyn Fn() -> f64,
+    batch_ms: f64,
+    batches: u32,
+    mut f: impl FnMut(),
+) -> f64 {
     let begin = clock();
     f();
     let once = (clock() - begin).max(1e-3);

@@ -170,8 +170,12 @@ mod cli {
                 let origin = std::time::Instant::now();
                 let clock = || origin.elapsed().as_secs_f64() * 1e3;
                 for n in names {
-                    let table = bench::by_name(n, &clock)
-                        .ok_or_else(|| Usage(format!("unknown benchmark '{n}'; known: {}", bench::NAMES.join(", "))))?;
+                    let table = bench::by_name(n, &clock).ok_or_else(|| {
+                        Usage(format!(
+                            "unknown benchmark '{n}'; known: {}",
+                            bench::NAMES.join(", ")
+                        ))
+                    })?;
                     match format {
                         BenchFormat::Text => write_stdout(&table.to_text()),
                         BenchFormat::Json => write_stdout(&format!("{}\n", table.to_json())),

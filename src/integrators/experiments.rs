@@ -179,7 +179,10 @@ impl PhaseLoop {
         let n = self.members.first().map_or(0, |m| m.state().1.len());
         (0..n)
             .map(|i| {
-                let origin = self.members.first().map_or((0.0, 0.0), |m| (m.state().1[i], m.state().2[i]));
+                let origin = self
+                    .members
+                    .first()
+                    .map_or((0.0, 0.0), |m| (m.state().1[i], m.state().2[i]));
                 let pts: Vec<(f64, f64)> = self
                     .members
                     .iter()

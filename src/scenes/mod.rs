@@ -6,8 +6,8 @@
 //! backend-free description that [`crate::render`] draws). Nobody outside a
 //! scene's module re-implements any of it.
 
-pub mod params;
 pub mod integrators;
+pub mod params;
 pub mod query;
 pub mod run;
 pub mod stability;

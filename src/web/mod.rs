@@ -64,7 +64,10 @@ fn bench_page(root: &web_sys::Element, name: &str) {
             out.set_text_content(Some(&table.to_text()));
             dom::attr(&out, "data-json", &table.to_json().to_string());
         }
-        None => out.set_text_content(Some(&format!("unknown benchmark '{name}'; known: {}", crate::bench::NAMES.join(", ")))),
+        None => out.set_text_content(Some(&format!(
+            "unknown benchmark '{name}'; known: {}",
+            crate::bench::NAMES.join(", ")
+        ))),
     }
     dom::append(root, &out);
 }

@@ -1,4 +1,5 @@
 //! Shared by the native parity test and the wasm test: the same scene runs
+//! (stability, and the integrators with their sweeps)
 //! summarised as one digest, so "the same numbers in wasm as natively"
 //! is checked bit for bit.
 
@@ -8,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 3] = [
+pub const CASES: [Case; 6] = [
     (
         "stability",
         &[
@@ -35,7 +36,29 @@ pub const CASES: [Case; 3] = [
         ],
         50,
     ),
+    ("integrators", &[("scheme", ALL_INTEGRATORS)], 400),
+    (
+        "integrators",
+        &[
+            ("scheme", "rk4,ab3,velocity_verlet"),
+            ("view", "convergence"),
+            ("problem", "pendulum"),
+        ],
+        10,
+    ),
+    (
+        "integrators",
+        &[
+            ("scheme", "trapezoidal,respa,euler"),
+            ("problem", "stiff"),
+            ("dt", "0.02"),
+        ],
+        300,
+    ),
 ];
+
+const ALL_INTEGRATORS: &str = "euler,implicit_euler,trapezoidal,ab2,ab3,two_step_leapfrog,leapfrog,\
+    stormer_verlet,velocity_verlet,position_verlet,velocity_corrected_verlet,rk4,williamson_rk3,respa";
 
 /// FNV-1a over the report's JSON text: floats print shortest-round-trip,
 /// so equal text means equal bits.
@@ -50,6 +73,9 @@ pub fn digest() -> String {
             }
             let mut run = Run::new(spec, p);
             run.advance(*steps);
+            // A clock that never moves: the sweeps run in one slice, and
+            // nothing that depends on wall time enters the digest.
+            run.finish_work(&|| 0.0);
             let text = run.report(Vec::new()).to_json().to_string();
             let h = text.bytes().fold(0xcbf29ce484222325_u64, |h, b| {
                 (h ^ b as u64).wrapping_mul(0x100000001b3)

@@ -4,7 +4,12 @@ use super::sweeps::REVERSAL_STEPS;
 use super::Integrators;
 use crate::render::{Axis, Figure, Item, Panel, Rgba};
 
-const QUADRANTS: [[f64; 4]; 4] = [[0.0, 0.0, 0.5, 0.5], [0.5, 0.0, 1.0, 0.5], [0.0, 0.5, 0.5, 1.0], [0.5, 0.5, 1.0, 1.0]];
+const QUADRANTS: [[f64; 4]; 4] = [
+    [0.0, 0.0, 0.5, 0.5],
+    [0.5, 0.0, 1.0, 0.5],
+    [0.0, 0.5, 0.5, 1.0],
+    [0.5, 0.5, 1.0, 1.0],
+];
 const HALVES: [[f64; 4]; 2] = [[0.0, 0.0, 0.5, 1.0], [0.5, 0.0, 1.0, 1.0]];
 
 pub fn build(s: &Integrators) -> Figure {
@@ -17,12 +22,20 @@ pub fn build(s: &Integrators) -> Figure {
 }
 
 fn log10(v: f64) -> f64 {
-    if v > 0.0 { libm::log10(v) } else { f64::NAN }
+    if v > 0.0 {
+        libm::log10(v)
+    } else {
+        f64::NAN
+    }
 }
 
 /// A range holding every finite value, padded; `fallback` if there is none.
 fn bounds(values: impl Iterator<Item = f64>, pad: f64, fallback: (f64, f64)) -> (f64, f64) {
-    let (lo, hi) = values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     if lo > hi {
         return fallback;
     }
@@ -31,11 +44,20 @@ fn bounds(values: impl Iterator<Item = f64>, pad: f64, fallback: (f64, f64)) -> 
 }
 
 fn progress_note(s: &Integrators) -> String {
-    if s.sweeps.done() { String::new() } else { format!(" (computing: {:.0}%)", 100.0 * s.sweeps.progress()) }
+    if s.sweeps.done() {
+        String::new()
+    } else {
+        format!(" (computing: {:.0}%)", 100.0 * s.sweeps.progress())
+    }
 }
 
 fn line(points: Vec<(f64, f64)>, i: usize, label: Option<String>) -> Item {
-    Item::Line { points, color: Rgba::palette(i), width: 2, label }
+    Item::Line {
+        points,
+        color: Rgba::palette(i),
+        width: 2,
+        label,
+    }
 }
 
 fn portrait(s: &Integrators) -> Panel {
@@ -48,15 +70,27 @@ fn portrait(s: &Integrators) -> Panel {
             .iter()
             .filter_map(|(t, _)| s.problem.exact(*t).map(|(x, v)| s.problem.portrait(&x, &v)))
             .collect();
-        items.push(Item::Line { points: exact, color: Rgba(0, 0, 0, 0.35), width: 4, label: Some("exact".into()) });
+        items.push(Item::Line {
+            points: exact,
+            color: Rgba(0, 0, 0, 0.35),
+            width: 4,
+            label: Some("exact".into()),
+        });
     }
     for (i, tr) in s.tracks.iter().enumerate() {
         items.push(line(s.samples.portrait(i), i, Some(tr.info.label.into())));
         if let Some(&(x, y)) = s.samples.portrait(i).last() {
-            items.push(Item::Markers { points: vec![(x, y)], color: Rgba::palette(i), size: 4, label: None });
+            items.push(Item::Markers {
+                points: vec![(x, y)],
+                color: Rgba::palette(i),
+                size: 4,
+                label: None,
+            });
         }
     }
-    let all: Vec<(f64, f64)> = (0..s.tracks.len()).flat_map(|i| s.samples.portrait(i)).collect();
+    let all: Vec<(f64, f64)> = (0..s.tracks.len())
+        .flat_map(|i| s.samples.portrait(i))
+        .collect();
     let x = bounds(all.iter().map(|p| p.0), 0.08, (-1.0, 1.0));
     let y = bounds(all.iter().map(|p| p.1), 0.08, (-1.0, 1.0));
     Panel {
@@ -74,7 +108,12 @@ fn energy(s: &Integrators) -> Panel {
     let mut items = Vec::new();
     let mut ys = Vec::new();
     for (i, tr) in s.tracks.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = s.samples.column(i, 0).into_iter().map(|(t, e)| (t, log10(e))).collect();
+        let pts: Vec<(f64, f64)> = s
+            .samples
+            .column(i, 0)
+            .into_iter()
+            .map(|(t, e)| (t, log10(e)))
+            .collect();
         ys.extend(pts.iter().map(|p| p.1));
         items.push(line(pts, i, Some(tr.info.label.into())));
     }
@@ -114,19 +153,34 @@ fn area(s: &Integrators) -> Panel {
 }
 
 fn reversal(s: &Integrators) -> Panel {
-    let xs: Vec<f64> = REVERSAL_STEPS.iter().map(|&n| libm::log10(n as f64)).collect();
+    let xs: Vec<f64> = REVERSAL_STEPS
+        .iter()
+        .map(|&n| libm::log10(n as f64))
+        .collect();
     let mut items = Vec::new();
     let mut ys = Vec::new();
     for (i, tr) in s.tracks.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = xs.iter().zip(&s.sweeps.reversal[i]).map(|(x, d)| (*x, log10(*d))).collect();
+        let pts: Vec<(f64, f64)> = xs
+            .iter()
+            .zip(&s.sweeps.reversal[i])
+            .map(|(x, d)| (*x, log10(*d)))
+            .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(Item::Markers { points: pts.clone(), color: Rgba::palette(i), size: 3, label: None });
+        items.push(Item::Markers {
+            points: pts.clone(),
+            color: Rgba::palette(i),
+            size: 3,
+            label: None,
+        });
         items.push(line(pts, i, Some(tr.info.label.into())));
     }
     let y = bounds(ys.into_iter(), 0.05, (-16.0, 0.0));
     Panel {
         id: "reversibility",
-        title: format!("N steps forward, velocities flipped, N back: distance from start{}", progress_note(s)),
+        title: format!(
+            "N steps forward, velocities flipped, N back: distance from start{}",
+            progress_note(s)
+        ),
         frame: QUADRANTS[3],
         x: Axis::log10("N", 0.8, 4.2),
         y: Axis::log10("distance", y.0, y.1.max(y.0 + 1.0)),
@@ -136,7 +190,16 @@ fn reversal(s: &Integrators) -> Panel {
 }
 
 /// Log-log panel of `cell(track, k)` against `x(k)`, one curve per track.
-fn sweep_panel(s: &Integrators, id: &'static str, frame: [f64; 4], title: String, x: (&str, Vec<Option<f64>>), ylabel: &str, cell: &dyn Fn(usize, usize) -> (Option<f64>, f64), label: &dyn Fn(usize) -> String) -> Panel {
+fn sweep_panel(
+    s: &Integrators,
+    id: &'static str,
+    frame: [f64; 4],
+    title: String,
+    x: (&str, Vec<Option<f64>>),
+    ylabel: &str,
+    cell: &dyn Fn(usize, usize) -> (Option<f64>, f64),
+    label: &dyn Fn(usize) -> String,
+) -> Panel {
     let mut items = Vec::new();
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     for i in 0..s.tracks.len() {
@@ -148,7 +211,12 @@ fn sweep_panel(s: &Integrators, id: &'static str, frame: [f64; 4], title: String
             .collect();
         xs.extend(pts.iter().map(|p| p.0));
         ys.extend(pts.iter().filter(|p| p.0.is_finite()).map(|p| p.1));
-        items.push(Item::Markers { points: pts.clone(), color: Rgba::palette(i), size: 3, label: None });
+        items.push(Item::Markers {
+            points: pts.clone(),
+            color: Rgba::palette(i),
+            size: 3,
+            label: None,
+        });
         items.push(line(pts, i, Some(label(i))));
     }
     let xb = bounds(xs.into_iter(), 0.05, (-4.0, 0.0));
@@ -169,13 +237,21 @@ fn convergence(s: &Integrators) -> Vec<Panel> {
     let note = progress_note(s);
     let order_label = |i: usize, errors: &[f64]| {
         let tr = &s.tracks[i];
-        format!("{}: slope {:.2} (order {})", tr.info.label, s.sweeps.fitted(errors), tr.info.order)
+        format!(
+            "{}: slope {:.2} (order {})",
+            tr.info.label,
+            s.sweeps.fitted(errors),
+            tr.info.order
+        )
     };
     let global = sweep_panel(
         s,
         "convergence",
         HALVES[0],
-        format!("global error at t = {} against dt{note}", s.sweeps.t_final()),
+        format!(
+            "global error at t = {} against dt{note}",
+            s.sweeps.t_final()
+        ),
         ("dt", dts.clone()),
         "error",
         &|i, k| (None, s.sweeps.global[i][k]),
@@ -191,7 +267,11 @@ fn convergence(s: &Integrators) -> Vec<Panel> {
         &|i, k| (None, s.sweeps.local[i][k]),
         &|i| {
             let tr = &s.tracks[i];
-            format!("{}: slope {:.2}", tr.info.label, s.sweeps.fitted(&s.sweeps.local[i]))
+            format!(
+                "{}: slope {:.2}",
+                tr.info.label,
+                s.sweeps.fitted(&s.sweeps.local[i])
+            )
         },
     );
     vec![global, local]
@@ -205,7 +285,10 @@ fn work_precision(s: &Integrators) -> Vec<Panel> {
         s,
         "work-forces",
         HALVES[0],
-        format!("error at t = {} against force evaluations{note}", s.sweeps.t_final()),
+        format!(
+            "error at t = {} against force evaluations{note}",
+            s.sweeps.t_final()
+        ),
         ("force evaluations", none.clone()),
         "error",
         &|i, k| s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.forces as f64), w.error)),
@@ -218,7 +301,9 @@ fn work_precision(s: &Integrators) -> Vec<Panel> {
         format!("error against wall time{note}"),
         ("milliseconds", none),
         "error",
-        &|i, k| s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.millis.max(1e-4)), w.error)),
+        &|i, k| {
+            s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.millis.max(1e-4)), w.error))
+        },
         &label,
     );
     vec![by_forces, by_time]

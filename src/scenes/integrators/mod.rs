@@ -49,17 +49,35 @@ const VIEWS: &[(&str, &str)] = &[
 ];
 
 static PARAMS: [ParamSpec; 11] = [
-    ParamSpec::set("scheme", "schemes", "euler,velocity_verlet,rk4", SCHEMES).help("Schemes run side by side."),
-    ParamSpec::choice("problem", "problem", "kepler", PROBLEMS).help("What is integrated, and what makes it hard."),
+    ParamSpec::set("scheme", "schemes", "euler,velocity_verlet,rk4", SCHEMES)
+        .help("Schemes run side by side."),
+    ParamSpec::choice("problem", "problem", "kepler", PROBLEMS)
+        .help("What is integrated, and what makes it hard."),
     ParamSpec::choice("view", "view", "overview", VIEWS).help("Which measurements are drawn."),
-    ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 1.0).log().unit("time").help("The step every scheme takes; steps per frame set the speed."),
-    ParamSpec::number("eccentricity", "eccentricity e", "0.5", 0.0, 0.9).help("Kepler: 0 is a circle; 0.9 makes close, fast perihelion passes."),
-    ParamSpec::number("amplitude", "amplitude θ0", "3", 0.1, 3.14).unit("rad").help("Pendulum: released at rest at θ0; near π it creeps over the top."),
-    ParamSpec::number("energy", "dimer energy E", "2", -0.9, 20.0).unit("ε").help("LJ dimer: total energy; high E drives the pair into the r^-12 wall."),
-    ParamSpec::number("damping", "damping γ", "0.1", 0.0, 2.0).unit("1/time").help("Damped oscillator: x'' = -x - γ x' (a velocity-dependent force)."),
-    ParamSpec::number("stiffness", "bond stiffness k_f", "1000", 1.0, 1e5).log().help("Stiff pair: the fast bond; explicit schemes need dt below ~0.6/sqrt(k_f)."),
-    ParamSpec::integer("substeps", "r-RESPA substeps M", "8", 1.0, 64.0).help("r-RESPA: fast-force substeps per step (the stiff pair's bond is fast)."),
-    ParamSpec::number("t_final", "sweep final time", "20", 1.0, 1000.0).log().unit("time").help("Convergence and work-precision: the time the error is measured at."),
+    ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 1.0)
+        .log()
+        .unit("time")
+        .help("The step every scheme takes; steps per frame set the speed."),
+    ParamSpec::number("eccentricity", "eccentricity e", "0.5", 0.0, 0.9)
+        .help("Kepler: 0 is a circle; 0.9 makes close, fast perihelion passes."),
+    ParamSpec::number("amplitude", "amplitude θ0", "3", 0.1, 3.14)
+        .unit("rad")
+        .help("Pendulum: released at rest at θ0; near π it creeps over the top."),
+    ParamSpec::number("energy", "dimer energy E", "2", -0.9, 20.0)
+        .unit("ε")
+        .help("LJ dimer: total energy; high E drives the pair into the r^-12 wall."),
+    ParamSpec::number("damping", "damping γ", "0.1", 0.0, 2.0)
+        .unit("1/time")
+        .help("Damped oscillator: x'' = -x - γ x' (a velocity-dependent force)."),
+    ParamSpec::number("stiffness", "bond stiffness k_f", "1000", 1.0, 1e5)
+        .log()
+        .help("Stiff pair: the fast bond; explicit schemes need dt below ~0.6/sqrt(k_f)."),
+    ParamSpec::integer("substeps", "r-RESPA substeps M", "8", 1.0, 64.0)
+        .help("r-RESPA: fast-force substeps per step (the stiff pair's bond is fast)."),
+    ParamSpec::number("t_final", "sweep final time", "20", 1.0, 1000.0)
+        .log()
+        .unit("time")
+        .help("Convergence and work-precision: the time the error is measured at."),
 ];
 
 pub const SPEC: SceneSpec = SceneSpec {
@@ -87,11 +105,22 @@ const BLOW_UP: f64 = 1e100;
 pub fn problem_from(p: &Params) -> Box<dyn TestProblem> {
     match p.choice("problem") {
         "oscillator" => Box::new(Oscillator { omega: 1.0 }),
-        "pendulum" => Box::new(Pendulum { amplitude: p.number("amplitude") }),
-        "lj_dimer" => Box::new(LjDimer { energy: p.number("energy") }),
-        "damped" => Box::new(DampedOscillator { omega: 1.0, gamma: p.number("damping") }),
-        "stiff" => Box::new(StiffPair { stiffness: p.number("stiffness") }),
-        _ => Box::new(Kepler { eccentricity: p.number("eccentricity") }),
+        "pendulum" => Box::new(Pendulum {
+            amplitude: p.number("amplitude"),
+        }),
+        "lj_dimer" => Box::new(LjDimer {
+            energy: p.number("energy"),
+        }),
+        "damped" => Box::new(DampedOscillator {
+            omega: 1.0,
+            gamma: p.number("damping"),
+        }),
+        "stiff" => Box::new(StiffPair {
+            stiffness: p.number("stiffness"),
+        }),
+        _ => Box::new(Kepler {
+            eccentricity: p.number("eccentricity"),
+        }),
     }
 }
 
@@ -122,7 +151,11 @@ impl Integrators {
         let dt = p.number("dt");
         let substeps = p.number("substeps") as u32;
         let view = p.choice("view").to_string();
-        let size = x0.iter().chain(&v0).fold(0.0_f64, |m, y| m.max(y.abs())).max(1.0);
+        let size = x0
+            .iter()
+            .chain(&v0)
+            .fold(0.0_f64, |m, y| m.max(y.abs()))
+            .max(1.0);
         let tracks: Vec<Track> = p
             .set("scheme")
             .iter()
@@ -133,12 +166,27 @@ impl Integrators {
                 let _ = integrator.start(problem.as_ref(), &x0, &v0, dt);
                 let make = || build(name, substeps).expect("a known scheme");
                 let area = (view == "overview")
-                    .then(|| PhaseLoop::new(problem.as_ref(), &make, dt, LOOP_POINTS, LOOP_RADIUS * size).ok())
+                    .then(|| {
+                        PhaseLoop::new(problem.as_ref(), &make, dt, LOOP_POINTS, LOOP_RADIUS * size)
+                            .ok()
+                    })
                     .flatten();
-                Some(Track { info, integrator, area, forces: 0 })
+                Some(Track {
+                    info,
+                    integrator,
+                    area,
+                    forces: 0,
+                })
             })
             .collect();
-        let sweeps = Sweeps::plan(&view, &tracks.iter().map(|t| t.info).collect::<Vec<_>>(), p, problem.period(), dt, substeps);
+        let sweeps = Sweeps::plan(
+            &view,
+            &tracks.iter().map(|t| t.info).collect::<Vec<_>>(),
+            p,
+            problem.period(),
+            dt,
+            substeps,
+        );
         let mut scene = Integrators {
             e0: problem.energy(&x0, &v0),
             problem,
@@ -154,7 +202,10 @@ impl Integrators {
     }
 
     fn energy_error(&self, t: f64, x: &[f64], v: &[f64]) -> f64 {
-        let want = self.problem.exact(t).map_or(self.e0, |(xe, ve)| self.problem.energy(&xe, &ve));
+        let want = self
+            .problem
+            .exact(t)
+            .map_or(self.e0, |(xe, ve)| self.problem.energy(&xe, &ve));
         (self.problem.energy(x, v) - want).abs() / self.e0.abs().max(1e-300)
     }
 
@@ -216,22 +267,58 @@ impl Scene for Integrators {
         for (i, tr) in self.tracks.iter().enumerate() {
             let (n, l) = (tr.info.name, tr.info.label);
             let (_, x, v) = tr.integrator.state();
-            out.push(Observable::new(format!("energy_error_{n}"), format!("{l}: |ΔE|/|E0|"), self.energy_error(t, x, v)));
+            out.push(Observable::new(
+                format!("energy_error_{n}"),
+                format!("{l}: |ΔE|/|E0|"),
+                self.energy_error(t, x, v),
+            ));
             if let Some((xe, ve)) = &exact {
-                out.push(Observable::new(format!("error_{n}"), format!("{l}: error against the exact solution"), distance(x, v, xe, ve)));
+                out.push(Observable::new(
+                    format!("error_{n}"),
+                    format!("{l}: error against the exact solution"),
+                    distance(x, v, xe, ve),
+                ));
             }
             if let Some(a) = &tr.area {
-                out.push(Observable::new(format!("area_ratio_{n}"), format!("{l}: phase-space area ratio"), a.ratio()));
+                out.push(Observable::new(
+                    format!("area_ratio_{n}"),
+                    format!("{l}: phase-space area ratio"),
+                    a.ratio(),
+                ));
             }
-            let per_step = if self.steps > 0 { tr.forces as f64 / self.steps as f64 } else { f64::NAN };
-            out.push(Observable::new(format!("forces_per_step_{n}"), format!("{l}: force evaluations per step"), per_step));
-            out.push(Observable::new(format!("order_{n}"), format!("{l}: declared order"), tr.info.order as f64));
-            out.push(Observable::new(format!("storage_{n}"), format!("{l}: storage, words per dof"), tr.info.storage));
+            let per_step = if self.steps > 0 {
+                tr.forces as f64 / self.steps as f64
+            } else {
+                f64::NAN
+            };
+            out.push(Observable::new(
+                format!("forces_per_step_{n}"),
+                format!("{l}: force evaluations per step"),
+                per_step,
+            ));
+            out.push(Observable::new(
+                format!("order_{n}"),
+                format!("{l}: declared order"),
+                tr.info.order as f64,
+            ));
+            out.push(Observable::new(
+                format!("storage_{n}"),
+                format!("{l}: storage, words per dof"),
+                tr.info.storage,
+            ));
             for (name, label, value) in self.sweeps.observables(i) {
-                out.push(Observable::new(format!("{name}_{n}"), format!("{l}: {label}"), value));
+                out.push(Observable::new(
+                    format!("{name}_{n}"),
+                    format!("{l}: {label}"),
+                    value,
+                ));
             }
         }
-        out.push(Observable::new("sweep_progress", "sweep progress", self.sweeps.progress()));
+        out.push(Observable::new(
+            "sweep_progress",
+            "sweep progress",
+            self.sweeps.progress(),
+        ));
         out
     }
 

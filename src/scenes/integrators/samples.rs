@@ -16,7 +16,11 @@ pub struct Samples {
 
 impl Samples {
     pub fn new(tracks: usize) -> Self {
-        Samples { stride: 1, rows: Vec::new(), tracks }
+        Samples {
+            stride: 1,
+            rows: Vec::new(),
+            tracks,
+        }
     }
 
     pub fn push(&mut self, step: u64, t: f64, row: Vec<[f64; 4]>) {
@@ -25,7 +29,10 @@ impl Samples {
         }
         self.rows.push((t, row));
         if self.rows.len() > KEEP {
-            let kept = std::mem::take(&mut self.rows).into_iter().step_by(2).collect();
+            let kept = std::mem::take(&mut self.rows)
+                .into_iter()
+                .step_by(2)
+                .collect();
             self.rows = kept;
             self.stride *= 2;
         }
@@ -58,7 +65,11 @@ impl Samples {
                     row
                 })
                 .collect();
-            Series { name: name.into(), columns, rows }
+            Series {
+                name: name.into(),
+                columns,
+                rows,
+            }
         };
         vec![
             table("energy", &[(0, "energy_error")]),

@@ -4,7 +4,7 @@
 //! evaluations and wall time (work-precision).
 
 use crate::integrators::experiments::*;
-use crate::integrators::{build, SchemeInfo};
+use crate::integrators::{build, Counted, Integrator, SchemeInfo};
 use crate::numerics::fit::log_log_slope;
 use crate::problems::TestProblem;
 use crate::scenes::{Params, Series};
@@ -19,6 +19,20 @@ const MAX_STEPS: u64 = 2_000_000;
 /// Errors inside this band are fitted for the order: below it round-off
 /// takes over, above it the asymptotic regime has not begun.
 pub const FIT_BAND: (f64, f64) = (1e-11, 1e-2);
+
+/// Steps a long run takes between looks at the clock.
+const CHUNK: u64 = 4096;
+
+/// A convergence or work run under way: resumable across slices.
+struct Active {
+    job: Job,
+    integrator: Box<dyn Integrator>,
+    done: u64,
+    total: u64,
+    forces: u64,
+    /// Milliseconds spent stepping (not waiting between frames).
+    millis: f64,
+}
 
 #[derive(Clone, Copy)]
 enum Job {
@@ -36,6 +50,7 @@ pub struct Sweeps {
     /// Steps of each dt point: t_final / steps is the dt.
     pub steps: Vec<u64>,
     jobs: VecDeque<Job>,
+    active: Option<Active>,
     total: usize,
     reference: Option<(Vec<f64>, Vec<f64>)>,
     pub reversal: Vec<Vec<f64>>,
@@ -45,7 +60,14 @@ pub struct Sweeps {
 }
 
 impl Sweeps {
-    pub fn plan(view: &str, infos: &[&'static SchemeInfo], p: &Params, period: f64, dt: f64, substeps: u32) -> Self {
+    pub fn plan(
+        view: &str,
+        infos: &[&'static SchemeInfo],
+        p: &Params,
+        period: f64,
+        dt: f64,
+        substeps: u32,
+    ) -> Self {
         let t_final = p.number("t_final");
         let n0 = ((16.0 * t_final / period).ceil() as u64).max(8);
         let steps: Vec<u64> = (0..DT_POINTS).map(|k| n0 << k).collect();
@@ -61,13 +83,21 @@ impl Sweeps {
         match view {
             "convergence" => {
                 jobs.push_back(Job::Reference);
-                each(|track, k| Job::Convergence { track, k }, steps.len(), &mut jobs);
+                each(
+                    |track, k| Job::Convergence { track, k },
+                    steps.len(),
+                    &mut jobs,
+                );
             }
             "work-precision" => {
                 jobs.push_back(Job::Reference);
                 each(|track, k| Job::Work { track, k }, steps.len(), &mut jobs);
             }
-            _ => each(|track, k| Job::Reversal { track, k }, REVERSAL_STEPS.len(), &mut jobs),
+            _ => each(
+                |track, k| Job::Reversal { track, k },
+                REVERSAL_STEPS.len(),
+                &mut jobs,
+            ),
         }
         Sweeps {
             infos: infos.to_vec(),
@@ -76,6 +106,7 @@ impl Sweeps {
             t_final,
             total: jobs.len(),
             jobs,
+            active: None,
             reference: None,
             reversal: vec![vec![f64::NAN; REVERSAL_STEPS.len()]; tracks],
             global: vec![vec![f64::NAN; steps.len()]; tracks],
@@ -86,7 +117,11 @@ impl Sweeps {
     }
 
     pub fn progress(&self) -> f64 {
-        if self.total == 0 { 1.0 } else { 1.0 - self.jobs.len() as f64 / self.total as f64 }
+        if self.total == 0 {
+            1.0
+        } else {
+            1.0 - self.jobs.len() as f64 / self.total as f64
+        }
     }
 
     pub fn t_final(&self) -> f64 {
@@ -94,29 +129,39 @@ impl Sweeps {
     }
 
     pub fn dts(&self) -> Vec<f64> {
-        self.steps.iter().map(|&n| self.t_final / n as f64).collect()
+        self.steps
+            .iter()
+            .map(|&n| self.t_final / n as f64)
+            .collect()
     }
 
     pub fn done(&self) -> bool {
-        self.jobs.is_empty()
+        self.jobs.is_empty() && self.active.is_none()
     }
 
     /// Runs jobs until `budget_ms` has passed; Some(progress) while any remain.
-    pub fn work(&mut self, p: &dyn TestProblem, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        if self.jobs.is_empty() {
+    pub fn work(
+        &mut self,
+        p: &dyn TestProblem,
+        clock: &dyn Fn() -> f64,
+        budget_ms: f64,
+    ) -> Option<f64> {
+        if self.done() {
             return None;
         }
         let begin = clock();
-        while let Some(job) = self.jobs.pop_front() {
-            self.run(p, job, clock);
-            if clock() - begin >= budget_ms {
-                break;
+        while !self.done() && clock() - begin < budget_ms {
+            if self.active.is_some() {
+                self.advance(p, clock);
+            } else if let Some(job) = self.jobs.pop_front() {
+                self.run(p, job);
             }
         }
-        (!self.jobs.is_empty()).then(|| self.progress())
+        (!self.done()).then(|| self.progress())
     }
 
-    fn run(&mut self, p: &dyn TestProblem, job: Job, clock: &dyn Fn() -> f64) {
+    /// Short jobs run whole; long runs become `Active` and step in chunks.
+    fn run(&mut self, p: &dyn TestProblem, job: Job) {
         let fresh = |t: usize| build(self.infos[t].name, self.substeps).expect("a known scheme");
         match job {
             Job::Reference => self.reference = Some(reference(p, self.t_final, REFERENCE_STEPS)),
@@ -124,19 +169,76 @@ impl Sweeps {
                 let d = reversibility(p, fresh(track).as_mut(), self.dt, REVERSAL_STEPS[k]);
                 self.reversal[track][k] = d.unwrap_or(f64::NAN);
             }
-            Job::Convergence { track, k } => {
-                let (n, r) = (self.steps[k], self.reference.clone().expect("the reference runs first"));
-                if n <= MAX_STEPS {
-                    self.global[track][k] = global_error(p, fresh(track).as_mut(), n, self.t_final, &r).unwrap_or(f64::NAN);
+            Job::Convergence { track, k } | Job::Work { track, k } => {
+                if let Job::Convergence { .. } = job {
+                    self.local[track][k] =
+                        self.local_error(p, track, self.t_final / self.steps[k] as f64);
                 }
-                self.local[track][k] = self.local_error(p, track, self.t_final / n as f64);
-            }
-            Job::Work { track, k } => {
-                let (n, r) = (self.steps[k], self.reference.clone().expect("the reference runs first"));
-                if n <= MAX_STEPS {
-                    self.work[track][k] = work_point(p, fresh(track).as_mut(), n, self.t_final, &r, clock).ok();
+                let total = self.steps[k];
+                if total > MAX_STEPS {
+                    return;
+                }
+                let mut integrator = fresh(track);
+                let (x0, v0) = p.initial();
+                let counted = Counted::new(p);
+                if integrator
+                    .start(&counted, &x0, &v0, self.t_final / total as f64)
+                    .is_ok()
+                {
+                    let forces = counted.forces();
+                    self.active = Some(Active {
+                        job,
+                        integrator,
+                        done: 0,
+                        total,
+                        forces,
+                        millis: 0.0,
+                    });
                 }
             }
+        }
+    }
+
+    /// One chunk of the active run; records its result when it ends.
+    fn advance(&mut self, p: &dyn TestProblem, clock: &dyn Fn() -> f64) {
+        let Some(a) = self.active.as_mut() else {
+            return;
+        };
+        let counted = Counted::new(p);
+        let begin = clock();
+        let chunk = CHUNK.min(a.total - a.done);
+        let mut failed = false;
+        for _ in 0..chunk {
+            if a.integrator.step(&counted).is_err() {
+                failed = true;
+                break;
+            }
+        }
+        a.millis += clock() - begin;
+        a.forces += counted.forces();
+        a.done += chunk;
+        if !failed && a.done < a.total {
+            return;
+        }
+        let a = self.active.take().expect("an active run");
+        let r = self.reference.as_ref().expect("the reference runs first");
+        let (_, x, v) = a.integrator.state();
+        let error = if failed {
+            f64::NAN
+        } else {
+            distance(x, v, &r.0, &r.1)
+        };
+        match a.job {
+            Job::Convergence { track, k } => self.global[track][k] = error,
+            Job::Work { track, k } if !failed => {
+                self.work[track][k] = Some(Work {
+                    steps: a.total,
+                    error,
+                    forces: a.forces,
+                    millis: a.millis,
+                });
+            }
+            _ => {}
         }
     }
 
@@ -161,21 +263,37 @@ impl Sweeps {
             .zip(errors.iter().copied())
             .filter(|(_, e)| *e > FIT_BAND.0 && *e < FIT_BAND.1)
             .collect();
-        if pts.len() < 3 { f64::NAN } else { log_log_slope(&pts) }
+        if pts.len() < 3 {
+            f64::NAN
+        } else {
+            log_log_slope(&pts)
+        }
     }
 
     /// Per-track observables from finished sweeps.
     pub fn observables(&self, track: usize) -> Vec<(&'static str, &'static str, f64)> {
         let mut out = Vec::new();
         if self.done() && self.global[track].iter().any(|e| e.is_finite()) {
-            out.push(("fitted_order", "fitted global order", self.fitted(&self.global[track])));
-            out.push(("fitted_local_order", "fitted local order", self.fitted(&self.local[track])));
+            out.push((
+                "fitted_order",
+                "fitted global order",
+                self.fitted(&self.global[track]),
+            ));
+            out.push((
+                "fitted_local_order",
+                "fitted local order",
+                self.fitted(&self.local[track]),
+            ));
         }
         out
     }
 
     pub fn series(&self, names: &[&str]) -> Vec<Series> {
-        let wide = |name: &str, first: &str, xs: &[f64], cols: &[&str], cell: &dyn Fn(usize, usize, usize) -> f64| {
+        let wide = |name: &str,
+                    first: &str,
+                    xs: &[f64],
+                    cols: &[&str],
+                    cell: &dyn Fn(usize, usize, usize) -> f64| {
             let mut columns = vec![first.to_string()];
             for n in names {
                 columns.extend(cols.iter().map(|c| format!("{n}_{c}")));
@@ -191,7 +309,11 @@ impl Sweeps {
                     row
                 })
                 .collect();
-            Series { name: name.into(), columns, rows }
+            Series {
+                name: name.into(),
+                columns,
+                rows,
+            }
         };
         let ns: Vec<f64> = REVERSAL_STEPS.iter().map(|&n| n as f64).collect();
         let dts = self.dts();
@@ -199,9 +321,23 @@ impl Sweeps {
             self.work[t][k].map_or(f64::NAN, |w| [w.error, w.forces as f64, w.millis][c])
         };
         vec![
-            wide("reversibility", "n", &ns, &["distance"], &|t, k, _| self.reversal[t][k]),
-            wide("convergence", "dt", &dts, &["global", "local"], &|t, k, c| [self.global[t][k], self.local[t][k]][c]),
-            wide("work_precision", "dt", &dts, &["error", "forces", "ms"], &work_cell),
+            wide("reversibility", "n", &ns, &["distance"], &|t, k, _| {
+                self.reversal[t][k]
+            }),
+            wide(
+                "convergence",
+                "dt",
+                &dts,
+                &["global", "local"],
+                &|t, k, c| [self.global[t][k], self.local[t][k]][c],
+            ),
+            wide(
+                "work_precision",
+                "dt",
+                &dts,
+                &["error", "forces", "ms"],
+                &work_cell,
+            ),
         ]
     }
 }
