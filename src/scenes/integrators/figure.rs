@@ -189,17 +189,23 @@ fn reversal(s: &Integrators) -> Panel {
     }
 }
 
-/// Log-log panel of `cell(track, k)` against `x(k)`, one curve per track.
-fn sweep_panel(
-    s: &Integrators,
+/// Where a sweep panel goes and what it says.
+struct Place {
     id: &'static str,
     frame: [f64; 4],
     title: String,
+}
+
+/// Log-log panel of `cell(track, k)` against `x(k)`, one curve per track.
+fn sweep_panel(
+    s: &Integrators,
+    place: Place,
     x: (&str, Vec<Option<f64>>),
     ylabel: &str,
     cell: &dyn Fn(usize, usize) -> (Option<f64>, f64),
     label: &dyn Fn(usize) -> String,
 ) -> Panel {
+    let Place { id, frame, title } = place;
     let mut items = Vec::new();
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     for i in 0..s.tracks.len() {
@@ -235,41 +241,45 @@ fn sweep_panel(
 fn convergence(s: &Integrators) -> Vec<Panel> {
     let dts: Vec<Option<f64>> = s.sweeps.dts().into_iter().map(Some).collect();
     let note = progress_note(s);
-    let order_label = |i: usize, errors: &[f64]| {
-        let tr = &s.tracks[i];
-        format!(
-            "{}: slope {:.2} (order {})",
-            tr.info.label,
-            s.sweeps.fitted(errors),
-            tr.info.order
-        )
-    };
-    let global = sweep_panel(
-        s,
-        "convergence",
-        HALVES[0],
-        format!(
+    let global = Place {
+        id: "convergence",
+        frame: HALVES[0],
+        title: format!(
             "global error at t = {} against dt{note}",
             s.sweeps.t_final()
         ),
+    };
+    let global = sweep_panel(
+        s,
+        global,
         ("dt", dts.clone()),
         "error",
         &|i, k| (None, s.sweeps.global[i][k]),
-        &|i| order_label(i, &s.sweeps.global[i]),
+        &|i| {
+            let info = s.tracks[i].info;
+            format!(
+                "{}: slope {:.2} (order {})",
+                info.label,
+                s.sweeps.fitted(&s.sweeps.global[i]),
+                info.order
+            )
+        },
     );
+    let local = Place {
+        id: "local",
+        frame: HALVES[1],
+        title: format!("local error of one step (Stormer: position form){note}"),
+    };
     let local = sweep_panel(
         s,
-        "local",
-        HALVES[1],
-        format!("local error of one step (Stormer: position form){note}"),
+        local,
         ("dt", dts),
         "error",
         &|i, k| (None, s.sweeps.local[i][k]),
         &|i| {
-            let tr = &s.tracks[i];
             format!(
                 "{}: slope {:.2}",
-                tr.info.label,
+                s.tracks[i].info.label,
                 s.sweeps.fitted(&s.sweeps.local[i])
             )
         },
@@ -281,24 +291,30 @@ fn work_precision(s: &Integrators) -> Vec<Panel> {
     let none: Vec<Option<f64>> = vec![None; s.sweeps.steps.len()];
     let note = progress_note(s);
     let label = |i: usize| s.tracks[i].info.label.to_string();
-    let by_forces = sweep_panel(
-        s,
-        "work-forces",
-        HALVES[0],
-        format!(
+    let forces = Place {
+        id: "work-forces",
+        frame: HALVES[0],
+        title: format!(
             "error at t = {} against force evaluations{note}",
             s.sweeps.t_final()
         ),
+    };
+    let by_forces = sweep_panel(
+        s,
+        forces,
         ("force evaluations", none.clone()),
         "error",
         &|i, k| s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.forces as f64), w.error)),
         &label,
     );
+    let time = Place {
+        id: "work-time",
+        frame: HALVES[1],
+        title: format!("error against wall time{note}"),
+    };
     let by_time = sweep_panel(
         s,
-        "work-time",
-        HALVES[1],
-        format!("error against wall time{note}"),
+        time,
         ("milliseconds", none),
         "error",
         &|i, k| {

@@ -60,9 +60,15 @@ static PARAMS: [ParamSpec; 11] = [
         .help("The step every scheme takes; steps per frame set the speed."),
     ParamSpec::number("eccentricity", "eccentricity e", "0.5", 0.0, 0.9)
         .help("Kepler: 0 is a circle; 0.9 makes close, fast perihelion passes."),
-    ParamSpec::number("amplitude", "amplitude θ0", "3", 0.1, 3.14)
-        .unit("rad")
-        .help("Pendulum: released at rest at θ0; near π it creeps over the top."),
+    ParamSpec::number(
+        "amplitude",
+        "amplitude θ0",
+        "3",
+        0.1,
+        std::f64::consts::PI - 1e-3,
+    )
+    .unit("rad")
+    .help("Pendulum: released at rest at θ0; near π it creeps over the top."),
     ParamSpec::number("energy", "dimer energy E", "2", -0.9, 20.0)
         .unit("ε")
         .help("LJ dimer: total energy; high E drives the pair into the r^-12 wall."),
@@ -242,7 +248,9 @@ impl Scene for Integrators {
             let size = x.iter().chain(v).fold(0.0_f64, |m, y| m.max(y.abs()));
             let why = match result {
                 Err(e) => Some(e.to_string()),
-                Ok(()) if !(size < BLOW_UP) => Some(format!("|state| = {size:.3e} blew up")),
+                Ok(()) if !size.is_finite() || size >= BLOW_UP => {
+                    Some(format!("|state| = {size:.3e} blew up"))
+                }
                 Ok(()) => None,
             };
             if let Some(why) = why {

@@ -24,7 +24,7 @@ impl Samples {
     }
 
     pub fn push(&mut self, step: u64, t: f64, row: Vec<[f64; 4]>) {
-        if step % self.stride != 0 {
+        if !step.is_multiple_of(self.stride) {
             return;
         }
         self.rows.push((t, row));
