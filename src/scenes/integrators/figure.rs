@@ -130,23 +130,24 @@ fn energy(s: &Integrators) -> Panel {
     }
 }
 
+/// |area ratio - 1| on a log axis: a symplectic scheme's stays at the
+/// measurement's noise, a dissipative one's grows by decades.
 fn area(s: &Integrators) -> Panel {
     let mut items = Vec::new();
-    let mut ys = vec![1.0];
+    let mut ys = Vec::new();
     for (i, tr) in s.tracks.iter().enumerate() {
-        let pts = s.samples.column(i, 3);
+        let pts: Vec<(f64, f64)> = s.samples.column(i, 3).into_iter().map(|(t, r)| (t, log10((r - 1.0).abs()))).collect();
         ys.extend(pts.iter().map(|p| p.1));
         items.push(line(pts, i, Some(tr.info.label.into())));
     }
-    let y = bounds(ys.into_iter(), 0.1, (0.9, 1.1));
-    let y = (y.0.min(0.999), y.1.max(1.001));
+    let y = bounds(ys.into_iter(), 0.05, (-12.0, 0.0));
     let t_max = (s.steps as f64 * s.dt).max(s.dt);
     Panel {
         id: "area",
-        title: "phase-space area of a loop of initial conditions / initial".into(),
+        title: "phase-space area of a loop of initial conditions: |ratio - 1|".into(),
         frame: QUADRANTS[2],
         x: Axis::linear("t", 0.0, t_max),
-        y: Axis::linear("area ratio", y.0, y.1),
+        y: Axis::log10("|area ratio - 1|", y.0.max(-16.0), y.1.max(y.0 + 1.0)),
         equal_aspect: false,
         items,
     }
