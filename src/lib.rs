@@ -7,6 +7,7 @@ pub mod integrators;
 pub mod numerics;
 pub mod problems;
 pub mod render;
+pub mod roundoff;
 pub mod scenes;
 pub mod stability;
 

@@ -255,3 +255,54 @@ fn integrators_work_precision_figure_and_unknown_bench() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("unknown benchmark 'nope'"));
 }
+
+#[test]
+fn roundoff_prints_the_sequence_and_the_u_curve() {
+    let v = json(&[
+        "run",
+        "roundoff",
+        "--set",
+        "digits=6",
+        "--set",
+        "scheme=euler",
+        "--set",
+        "t_final=0.3",
+        "--steps",
+        "5",
+    ]);
+    assert_eq!(v["series"]["example"]["rows"].as_array().unwrap().len(), 5);
+    assert_eq!(
+        v["series"]["ucurve"]["columns"],
+        serde_json::json!(["dt", "euler_error"])
+    );
+    // u dt = 0.000876543 added to x = 1.23457: 0.00087 | 6543, two digits survive.
+    assert_eq!(v["observables"]["digits_survive"], 2.0);
+    assert!(v["observables"]["truncation_slope_euler"].as_f64().unwrap() > 0.8);
+}
+
+#[test]
+fn roundoff_bad_digits_and_steps_are_clamped_or_refused() {
+    let v = json(&[
+        "run",
+        "roundoff",
+        "--set",
+        "digits=0",
+        "--set",
+        "dt=-1",
+        "--set",
+        "scheme=euler",
+        "--set",
+        "t_final=0.1",
+    ]);
+    assert_eq!(v["params"]["digits"], 1.0);
+    assert_eq!(v["params"]["dt"], 1e-6);
+    let notes = v["notes"].to_string();
+    assert!(
+        notes.contains("digits = 0 is outside [1, 15]") && notes.contains("dt = -1 is outside"),
+        "{notes}"
+    );
+    let out = cli(&["run", "roundoff", "--set", "digits=six"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr)
+        .contains("digits: 'six' is not a number; expected an integer in [1, 15]"));
+}

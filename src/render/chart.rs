@@ -98,20 +98,22 @@ fn draw_panel<DB: DrawingBackend>(
         .map_err(|e| e.to_string())?;
     let x_fmt = tick_formatter(p.x.log10);
     let y_fmt = tick_formatter(p.y.log10);
-    chart
-        .configure_mesh()
-        .x_desc(p.x.label.as_str())
-        .y_desc(p.y.label.as_str())
-        .label_style(font(11.0))
-        .axis_desc_style(font(12.0))
-        .light_line_style(RGBColor(235, 235, 235))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .x_labels(7)
-        .y_labels(7)
-        .x_label_formatter(&x_fmt)
-        .y_label_formatter(&y_fmt)
-        .draw()
-        .map_err(|e| e.to_string())?;
+    if p.mesh {
+        chart
+            .configure_mesh()
+            .x_desc(p.x.label.as_str())
+            .y_desc(p.y.label.as_str())
+            .label_style(font(11.0))
+            .axis_desc_style(font(12.0))
+            .light_line_style(RGBColor(235, 235, 235))
+            .bold_line_style(RGBColor(215, 215, 215))
+            .x_labels(7)
+            .y_labels(7)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
 
     let bounds = (x, y);
     let mut labelled = false;

@@ -103,6 +103,8 @@ pub struct Panel {
     pub y: Axis,
     /// Widen one axis so that a unit is as long on both (a true complex plane).
     pub equal_aspect: bool,
+    /// Draw axes and grid (false for a panel of text).
+    pub mesh: bool,
     pub items: Vec<Item>,
 }
 

@@ -9,6 +9,7 @@
 pub mod integrators;
 pub mod params;
 pub mod query;
+pub mod roundoff;
 pub mod run;
 pub mod stability;
 
@@ -81,7 +82,7 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 2] = [stability::SPEC, integrators::SPEC];
+    static SCENES: [SceneSpec; 3] = [stability::SPEC, integrators::SPEC, roundoff::SPEC];
     &SCENES
 }
 

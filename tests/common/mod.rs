@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 6] = [
+pub const CASES: [Case; 7] = [
     (
         "stability",
         &[
@@ -54,6 +54,16 @@ pub const CASES: [Case; 6] = [
             ("dt", "0.02"),
         ],
         300,
+    ),
+    (
+        "roundoff",
+        &[
+            ("digits", "5"),
+            ("t_final", "0.1"),
+            ("scheme", "euler,leapfrog,stormer_verlet"),
+            ("compensation", "on"),
+        ],
+        20,
     ),
 ];
 

@@ -100,6 +100,7 @@ fn portrait(s: &Integrators) -> Panel {
         x: Axis::linear(xl, x.0, x.1),
         y: Axis::linear(yl, y.0, y.1),
         equal_aspect: s.problem.portrait_axes() == ("x", "y"),
+        mesh: true,
         items,
     }
 }
@@ -126,6 +127,7 @@ fn energy(s: &Integrators) -> Panel {
         x: Axis::linear("t", 0.0, t_max),
         y: Axis::log10("|ΔE|/|E0|", y.0.max(-17.0), y.1.max(y.0 + 1.0)),
         equal_aspect: false,
+        mesh: true,
         items,
     }
 }
@@ -136,7 +138,12 @@ fn area(s: &Integrators) -> Panel {
     let mut items = Vec::new();
     let mut ys = Vec::new();
     for (i, tr) in s.tracks.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = s.samples.column(i, 3).into_iter().map(|(t, r)| (t, log10((r - 1.0).abs()))).collect();
+        let pts: Vec<(f64, f64)> = s
+            .samples
+            .column(i, 3)
+            .into_iter()
+            .map(|(t, r)| (t, log10((r - 1.0).abs())))
+            .collect();
         ys.extend(pts.iter().map(|p| p.1));
         items.push(line(pts, i, Some(tr.info.label.into())));
     }
@@ -149,6 +156,7 @@ fn area(s: &Integrators) -> Panel {
         x: Axis::linear("t", 0.0, t_max),
         y: Axis::log10("|area ratio - 1|", y.0.max(-16.0), y.1.max(y.0 + 1.0)),
         equal_aspect: false,
+        mesh: true,
         items,
     }
 }
@@ -186,6 +194,7 @@ fn reversal(s: &Integrators) -> Panel {
         x: Axis::log10("N", 0.8, 4.2),
         y: Axis::log10("distance", y.0, y.1.max(y.0 + 1.0)),
         equal_aspect: false,
+        mesh: true,
         items,
     }
 }
@@ -235,6 +244,7 @@ fn sweep_panel(
         x: Axis::log10(x.0, xb.0, xb.1.max(xb.0 + 1.0)),
         y: Axis::log10(ylabel, yb.0.max(-17.0), yb.1.max(yb.0 + 1.0)),
         equal_aspect: false,
+        mesh: true,
         items,
     }
 }

@@ -94,6 +94,7 @@ fn z_plane(s: &Stability) -> Panel {
         x: Axis::linear("Re z", w.x0, w.x1),
         y: Axis::linear("Im z", w.y0, w.y1),
         equal_aspect: true,
+        mesh: true,
         items,
     }
 }
@@ -186,6 +187,7 @@ fn trajectory(s: &Stability) -> Panel {
         x: Axis::linear("t", n_first as f64 * s.dt, t_max),
         y: Axis::log10("|x_n|", lo.min(-1.0), hi.max(1.0)),
         equal_aspect: false,
+        mesh: true,
         items,
     }
 }
@@ -226,6 +228,7 @@ fn oscillator(s: &Stability) -> Panel {
         x: Axis::linear("Re λ", -3.0, 1.6),
         y: Axis::linear("Im λ", -1.4, 1.4),
         equal_aspect: true,
+        mesh: true,
         items: vec![
             Item::Line {
                 points: circle,

@@ -1,0 +1,16 @@
+//! Finite-precision arithmetic (notes ch.1 sec.4.2, Example 1.3): p-digit
+//! decimal numbers rounded after every operation, the binary formats f64,
+//! f32, f16 and bfloat16, Kahan's compensated summation, and the schemes of
+//! the round-off scene written over any of them.
+
+pub mod arithmetic;
+pub mod decimal;
+pub mod digits;
+pub mod example;
+pub mod oscillator;
+pub mod precision;
+pub mod ucurve;
+
+pub use arithmetic::{Arithmetic, Binary, BinaryFormat};
+pub use decimal::{Decimal, DecimalArithmetic};
+pub use precision::Precision;
