@@ -26,7 +26,7 @@ impl Rng {
     fn decimal(&mut self, p: u32) -> Decimal {
         let lo = 10i64.pow(p - 1);
         let m = lo + (self.next() % (9 * lo as u64)) as i64;
-        let sign = if self.next() % 2 == 0 { 1 } else { -1 };
+        let sign = if self.next().is_multiple_of(2) { 1 } else { -1 };
         Decimal {
             m: sign * m,
             e: (self.next() % 17) as i32 - 8 - (p as i32 - 1),

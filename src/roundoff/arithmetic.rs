@@ -7,7 +7,7 @@ use half::{bf16, f16};
 pub trait Arithmetic: Copy {
     type Num: Copy;
     /// The nearest representable value (correctly rounded).
-    fn from_f64(&self, x: f64) -> Self::Num;
+    fn nearest(&self, x: f64) -> Self::Num;
     fn to_f64(&self, x: Self::Num) -> f64;
     fn add(&self, a: Self::Num, b: Self::Num) -> Self::Num;
     fn sub(&self, a: Self::Num, b: Self::Num) -> Self::Num;
@@ -48,7 +48,7 @@ impl Binary {
 
 impl Arithmetic for Binary {
     type Num = f64;
-    fn from_f64(&self, x: f64) -> f64 {
+    fn nearest(&self, x: f64) -> f64 {
         self.round(x)
     }
     fn to_f64(&self, x: f64) -> f64 {

@@ -123,7 +123,7 @@ impl Arithmetic for DecimalArithmetic {
     /// Rust's `{:e}` formatting with a precision is correctly rounded (half
     /// to even on the exact binary value), so this is the nearest p-digit
     /// decimal to x.
-    fn from_f64(&self, x: f64) -> Decimal {
+    fn nearest(&self, x: f64) -> Decimal {
         if x == 0.0 || !x.is_finite() {
             return Decimal { m: 0, e: 0 };
         }
@@ -191,8 +191,8 @@ mod tests {
     fn example_1_3_loses_the_digits_after_the_bar() {
         // x = 1.23456, u dt = 0.0000123456 in 6 digits: only 0.00001 survives.
         let a = DecimalArithmetic::new(6);
-        let x = a.from_f64(1.23456);
-        let udt = a.from_f64(1.23456e-5);
+        let x = a.nearest(1.23456);
+        let udt = a.nearest(1.23456e-5);
         assert_eq!(a.add(x, udt), d(123457, -5));
     }
 
@@ -202,6 +202,6 @@ mod tests {
         assert_eq!(a.add(d(100, -2), d(5, -3)), d(100, -2)); // 1.005 -> 1.00
         assert_eq!(a.add(d(101, -2), d(5, -3)), d(102, -2)); // 1.015 -> 1.02
         assert_eq!(a.mul(d(125, -2), d(200, -2)), d(250, -2));
-        assert_eq!(a.from_f64(2.5), d(250, -2));
+        assert_eq!(a.nearest(2.5), d(250, -2));
     }
 }

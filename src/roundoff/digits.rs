@@ -7,7 +7,7 @@ use super::{Arithmetic, DecimalArithmetic};
 /// falls: (kept, lost), and how many significant digits of it survive.
 pub fn split_increment(p: u32, x: f64, inc: f64) -> (String, String, u32) {
     let a = DecimalArithmetic::new(p);
-    let (xd, id) = (a.from_f64(x), a.from_f64(inc));
+    let (xd, id) = (a.nearest(x), a.nearest(inc));
     if id.m == 0 {
         return ("0".into(), String::new(), 0);
     }

@@ -21,13 +21,13 @@ pub struct Flight<A: Arithmetic> {
 
 impl<A: Arithmetic> Flight<A> {
     pub fn new(a: A, x0: f64, u: f64, dt: f64, kahan: bool) -> Self {
-        let inc = a.mul(a.from_f64(u), a.from_f64(dt));
-        let x = a.from_f64(x0);
+        let inc = a.mul(a.nearest(u), a.nearest(dt));
+        let x = a.nearest(x0);
         Flight {
             a,
             x,
             inc,
-            carry: a.from_f64(0.0),
+            carry: a.nearest(0.0),
             kahan,
             x0: a.to_f64(x),
         }

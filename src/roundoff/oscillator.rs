@@ -76,11 +76,11 @@ pub struct Run<A: Arithmetic> {
 impl<A: Arithmetic> Run<A> {
     /// A run of `steps` steps of dt from x = 1, u = 0.
     pub fn new(a: A, scheme: Scheme, kahan: bool, dt: f64, steps: u64) -> Self {
-        let d = a.from_f64(dt);
+        let d = a.nearest(dt);
         let dt2 = a.mul(d, d);
-        let one = a.from_f64(1.0);
-        let zero = a.from_f64(0.0);
-        let half = a.from_f64(0.5);
+        let one = a.nearest(1.0);
+        let zero = a.nearest(0.0);
+        let half = a.nearest(0.5);
         let (x, other, n) = match scheme {
             Scheme::Euler => (one, zero, 0),
             // u^{1/2} = u^0 - dt/2 x^0
@@ -129,7 +129,7 @@ impl<A: Arithmetic> Run<A> {
                     self.kahan,
                     &mut self.other,
                     &mut self.carry_other,
-                    a.sub(a.from_f64(0.0), du),
+                    a.sub(a.nearest(0.0), du),
                 );
             }
             Scheme::Leapfrog => {
@@ -141,7 +141,7 @@ impl<A: Arithmetic> Run<A> {
                     self.kahan,
                     &mut self.other,
                     &mut self.carry_other,
-                    a.sub(a.from_f64(0.0), du),
+                    a.sub(a.nearest(0.0), du),
                 );
             }
             Scheme::PositionVerlet => {

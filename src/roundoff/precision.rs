@@ -31,7 +31,7 @@ impl Precision {
         match self {
             Precision::Decimal(p) => {
                 let a = DecimalArithmetic::new(p);
-                a.to_f64(a.from_f64(x))
+                a.to_f64(a.nearest(x))
             }
             Precision::Binary(f) => Binary(f).round(x),
         }
