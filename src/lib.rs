@@ -4,8 +4,10 @@
 
 pub mod bench;
 pub mod integrators;
+pub mod kernels;
 pub mod numerics;
 pub mod problems;
+pub mod remeshing;
 pub mod render;
 pub mod roundoff;
 pub mod scenes;
