@@ -306,3 +306,63 @@ fn roundoff_bad_digits_and_steps_are_clamped_or_refused() {
     assert!(String::from_utf8_lossy(&out.stderr)
         .contains("digits: 'six' is not a number; expected an integer in [1, 15]"));
 }
+
+#[test]
+fn remeshing_and_mollifiers_print_the_contract_json_and_draw_the_kernels() {
+    let v = json(&[
+        "run",
+        "remeshing",
+        "--set",
+        "kernel=m4_prime",
+        "--steps",
+        "20",
+    ]);
+    assert_eq!(v["scene"], "remeshing");
+    assert_eq!(v["steps"], 20);
+    assert!(v["observables"]["l2_error"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["series"]["kernels"]["columns"][4], "m4_prime");
+    let m = json(&[
+        "run",
+        "mollifiers",
+        "--set",
+        "mollifier=high_order_gaussian",
+    ]);
+    let fitted = m["observables"]["fitted_order"].as_f64().unwrap();
+    assert!((fitted - 4.0).abs() < 0.5, "fitted {fitted}");
+    let dir = std::env::temp_dir().join(format!("particle-lab-k-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("k.svg");
+    let out = cli(&[
+        "figure",
+        "remeshing",
+        "--set",
+        "view=kernels",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    assert!(std::fs::read_to_string(&svg)
+        .unwrap()
+        .contains("interpolation kernels"));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn remeshing_every_step_beats_never_on_the_vortex() {
+    let error = |every: &str| {
+        let v = json(&[
+            "run",
+            "remeshing",
+            "--set",
+            "flow=vortex",
+            "--set",
+            &format!("remesh_every={every}"),
+            "--steps",
+            "80",
+        ]);
+        v["observables"]["l2_error"].as_f64().unwrap()
+    };
+    // Measured: 0.119 never remeshed, 0.083 remeshed every 2 steps (t = 4).
+    let (never, often) = (error("0"), error("2"));
+    assert!(never > often, "never {never}, every 2 steps {often}");
+}

@@ -18,7 +18,13 @@ pub enum Kernel {
 }
 
 impl Kernel {
-    pub const ALL: [Kernel; 5] = [Kernel::Ngp, Kernel::Linear, Kernel::Lambda2, Kernel::M4Prime, Kernel::M6Prime];
+    pub const ALL: [Kernel; 5] = [
+        Kernel::Ngp,
+        Kernel::Linear,
+        Kernel::Lambda2,
+        Kernel::M4Prime,
+        Kernel::M6Prime,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -87,7 +93,11 @@ impl Kernel {
 
 /// Eq. 52: 1 on [-1/2, 1/2).
 pub fn ngp(u: f64) -> f64 {
-    if (-0.5..0.5).contains(&u) { 1.0 } else { 0.0 }
+    if (-0.5..0.5).contains(&u) {
+        1.0
+    } else {
+        0.0
+    }
 }
 
 /// Eq. 53: 1 - |u| for |u| < 1.

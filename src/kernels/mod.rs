@@ -2,6 +2,7 @@
 //! W for remeshing (eqs. 52-54 and Monaghan's M4', M6') and mollifiers
 //! zeta for smoothed particles (sec.2.2.1).
 
+pub mod approximation;
 pub mod interpolation;
 pub mod mollifier;
 

@@ -54,7 +54,9 @@ impl Mollifier {
                 Convention::Notes => 0.5 * (d as f64 + 2.0 - rho2) * gaussian,
                 Convention::Exponential => (1.0 + d as f64 / 2.0 - rho2) * gaussian,
             }),
-            Mollifier::Algebraic => (d == 2).then(|| 2.0 * (2.0 - rho2) / (PI * (1.0 + rho2).powi(4))),
+            Mollifier::Algebraic => {
+                (d == 2).then(|| 2.0 * (2.0 - rho2) / (PI * (1.0 + rho2).powi(4)))
+            }
         }
     }
 

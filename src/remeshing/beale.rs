@@ -24,14 +24,29 @@ pub fn beale_1d(
     (tolerance, max_iterations): (f64, u32),
 ) -> BealeResult {
     let zeta = |r: f64| mollifier.zeta_eps(r.abs(), eps, 1, convention);
-    let target: Vec<f64> = new_x.iter().map(|&xp| old.iter().map(|&(xq, g)| g * zeta(xp - xq)).sum()).collect();
+    let target: Vec<f64> = new_x
+        .iter()
+        .map(|&xp| old.iter().map(|&(xq, g)| g * zeta(xp - xq)).sum())
+        .collect();
     let mut strengths: Vec<f64> = target.iter().map(|u| u * volume).collect();
     let mut residual = f64::INFINITY;
     let mut iterations = 0;
     while iterations < max_iterations {
-        let current: Vec<f64> =
-            new_x.iter().map(|&xp| new_x.iter().zip(&strengths).map(|(&xq, g)| g * zeta(xp - xq)).sum()).collect();
-        residual = target.iter().zip(&current).map(|(t, c)| (t - c).abs()).fold(0.0, f64::max);
+        let current: Vec<f64> = new_x
+            .iter()
+            .map(|&xp| {
+                new_x
+                    .iter()
+                    .zip(&strengths)
+                    .map(|(&xq, g)| g * zeta(xp - xq))
+                    .sum()
+            })
+            .collect();
+        residual = target
+            .iter()
+            .zip(&current)
+            .map(|(t, c)| (t - c).abs())
+            .fold(0.0, f64::max);
         if residual <= tolerance {
             break;
         }
@@ -40,5 +55,9 @@ pub fn beale_1d(
         }
         iterations += 1;
     }
-    BealeResult { strengths, iterations, residual }
+    BealeResult {
+        strengths,
+        iterations,
+        residual,
+    }
 }

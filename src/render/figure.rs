@@ -12,6 +12,33 @@ impl Rgba {
         Rgba(self.0, self.1, self.2, a)
     }
 
+    /// A diverging blue-white-red map of v in [-1, 1] (clamped): signed
+    /// fields and errors.
+    pub fn diverging(v: f64) -> Rgba {
+        let t = if v.is_finite() {
+            v.clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let mix = |a: f64, b: f64, f: f64| (a + (b - a) * f).round() as u8;
+        if t < 0.0 {
+            let f = -t;
+            Rgba(
+                mix(247.0, 33.0, f),
+                mix(247.0, 102.0, f),
+                mix(247.0, 172.0, f),
+                1.0,
+            )
+        } else {
+            Rgba(
+                mix(247.0, 178.0, t),
+                mix(247.0, 24.0, t),
+                mix(247.0, 43.0, t),
+                1.0,
+            )
+        }
+    }
+
     /// The i-th colour of a palette readable by colour-blind viewers
     /// (Okabe and Ito, 2008), extended by darker tones.
     pub fn palette(i: usize) -> Rgba {
@@ -111,6 +138,37 @@ pub struct Panel {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Figure {
     pub panels: Vec<Panel>,
+}
+
+/// A field on a regular grid as filled cells, one colour per cell, for a
+/// `Rects`-per-colour drawing: cells of equal colour are grouped so the
+/// renderer makes one call per colour band.
+pub fn field_cells(
+    values: &[f64],
+    (nx, ny): (usize, usize),
+    (x0, y0, dx, dy): (f64, f64, f64, f64),
+    scale: f64,
+) -> Vec<Item> {
+    const BANDS: i32 = 16;
+    let mut bands: Vec<Vec<[f64; 4]>> = vec![Vec::new(); (2 * BANDS + 1) as usize];
+    for j in 0..ny {
+        for i in 0..nx {
+            let v = values[j * nx + i] / scale;
+            let b = (v.clamp(-1.0, 1.0) * BANDS as f64).round() as i32 + BANDS;
+            let (x, y) = (x0 + i as f64 * dx, y0 + j as f64 * dy);
+            bands[b as usize].push([x - dx / 2.0, y - dy / 2.0, x + dx / 2.0, y + dy / 2.0]);
+        }
+    }
+    bands
+        .into_iter()
+        .enumerate()
+        .filter(|(_, r)| !r.is_empty())
+        .map(|(b, rects)| Item::Rects {
+            rects,
+            color: Rgba::diverging((b as i32 - BANDS) as f64 / BANDS as f64),
+            label: None,
+        })
+        .collect()
 }
 
 impl Figure {

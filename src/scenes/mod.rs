@@ -7,8 +7,10 @@
 //! scene's module re-implements any of it.
 
 pub mod integrators;
+pub mod mollifiers;
 pub mod params;
 pub mod query;
+pub mod remeshing;
 pub mod roundoff;
 pub mod run;
 pub mod stability;
@@ -82,7 +84,13 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 3] = [stability::SPEC, integrators::SPEC, roundoff::SPEC];
+    static SCENES: [SceneSpec; 5] = [
+        stability::SPEC,
+        integrators::SPEC,
+        roundoff::SPEC,
+        mollifiers::SPEC,
+        remeshing::SPEC,
+    ];
     &SCENES
 }
 

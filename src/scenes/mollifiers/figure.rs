@@ -1,0 +1,274 @@
+//! The mollifiers scene's figure: the approximation, its error, and the
+//! error sweep of eq. 46.
+
+use super::{Mollifiers, RATIOS, SWEEP_EPS, WINDOW};
+use crate::kernels::approximation::{
+    l2_error_1d, particles_1d, particles_2d, smoothed_1d, smoothed_2d,
+};
+use crate::render::{field_cells, Axis, Figure, Item, Panel, Rgba};
+use crate::scenes::Series;
+
+/// Probe points of the 1-D curves and of each side of the 2-D grid.
+const PROBES_1D: usize = 400;
+const PROBES_2D: usize = 48;
+
+pub fn build(s: &Mollifiers) -> Figure {
+    let mut panels = if s.dimension == 2 {
+        field_panels(s)
+    } else {
+        curve_panels(s)
+    };
+    panels.push(sweep(s));
+    Figure { panels }
+}
+
+fn log10(v: f64) -> f64 {
+    if v > 0.0 {
+        libm::log10(v)
+    } else {
+        f64::NAN
+    }
+}
+
+/// (x, exact, smoothed) along [-2, 2].
+fn profile(s: &Mollifiers) -> Vec<(f64, f64, f64)> {
+    let particles = particles_1d(&s.u, s.h, 2.0 + 8.0 * s.smoothing.eps + 2.0 * s.h);
+    (0..PROBES_1D)
+        .map(|i| {
+            let x = -2.0 + 4.0 * (i as f64 + 0.5) / PROBES_1D as f64;
+            (x, (s.u)(x), smoothed_1d(&particles, s.smoothing, x))
+        })
+        .collect()
+}
+
+/// Exact and smoothed values on the 2-D probe grid over [-1.5, 1.5]^2.
+fn field(s: &Mollifiers) -> (Vec<f64>, Vec<f64>) {
+    let u2 = |x: f64, y: f64| (s.u)(libm::hypot(x, y));
+    let particles = particles_2d(&u2, s.h, WINDOW + 8.0 * s.smoothing.eps + 2.0 * s.h);
+    let d = 2.0 * WINDOW / PROBES_2D as f64;
+    let (mut exact, mut approx) = (Vec::new(), Vec::new());
+    for j in 0..PROBES_2D {
+        for i in 0..PROBES_2D {
+            let (x, y) = (
+                -WINDOW + (i as f64 + 0.5) * d,
+                -WINDOW + (j as f64 + 0.5) * d,
+            );
+            exact.push(u2(x, y));
+            approx.push(smoothed_2d(&particles, s.smoothing, x, y));
+        }
+    }
+    (exact, approx)
+}
+
+/// The L2 error at the current h and eps (over [-1.5, 1.5]^d).
+pub fn current_error(s: &Mollifiers) -> f64 {
+    if s.dimension == 2 {
+        let (exact, approx) = field(s);
+        let d = 2.0 * WINDOW / PROBES_2D as f64;
+        libm::sqrt(
+            exact
+                .iter()
+                .zip(&approx)
+                .map(|(e, a)| (a - e).powi(2))
+                .sum::<f64>()
+                * d
+                * d,
+        )
+    } else {
+        l2_error_1d(&s.u, s.smoothing, s.h, WINDOW, 300)
+    }
+}
+
+pub fn profile_series(s: &Mollifiers) -> Series {
+    let rows = profile(s)
+        .into_iter()
+        .map(|(x, e, a)| vec![x, e, a, a - e])
+        .collect();
+    Series {
+        name: "profile".into(),
+        columns: ["x", "exact", "smoothed", "error"]
+            .map(String::from)
+            .to_vec(),
+        rows,
+    }
+}
+
+fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
+    let prof = profile(s);
+    let points: Vec<(f64, f64)> = particles_1d(&s.u, s.h, 2.0)
+        .into_iter()
+        .map(|(x, w)| (x, w / s.h))
+        .collect();
+    let lo = prof.iter().map(|p| p.1.min(p.2)).fold(0.0, f64::min) - 0.1;
+    let hi = prof.iter().map(|p| p.1.max(p.2)).fold(1.0, f64::max) + 0.1;
+    let approximation = Panel {
+        id: "approximation",
+        title: format!(
+            "u and its particle approximations, h = {}, eps = {} (h/eps = {:.2})",
+            s.h,
+            s.smoothing.eps,
+            s.h / s.smoothing.eps
+        ),
+        frame: [0.0, 0.0, 0.6, 0.55],
+        x: Axis::linear("x", -2.0, 2.0),
+        y: Axis::linear("u", lo, hi),
+        equal_aspect: false,
+        mesh: true,
+        items: vec![
+            Item::Line {
+                points: prof.iter().map(|p| (p.0, p.1)).collect(),
+                color: Rgba::BLACK,
+                width: 2,
+                label: Some("exact u".into()),
+            },
+            Item::Markers {
+                points,
+                color: Rgba::GREY,
+                size: 2,
+                label: Some("point particles, weight / h (eq. 40)".into()),
+            },
+            Item::Line {
+                points: prof.iter().map(|p| (p.0, p.2)).collect(),
+                color: Rgba::palette(0),
+                width: 2,
+                label: Some("smoothed particles (eq. 45)".into()),
+            },
+        ],
+    };
+    let errs: Vec<(f64, f64)> = prof
+        .iter()
+        .map(|p| (p.0, log10((p.2 - p.1).abs())))
+        .collect();
+    let (elo, ehi) = errs
+        .iter()
+        .filter(|p| p.1.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let (elo, ehi) = if elo.is_finite() {
+        (elo.floor().max(-16.0), ehi.ceil().max(elo.floor() + 1.0))
+    } else {
+        (-16.0, 0.0)
+    };
+    let error = Panel {
+        id: "error",
+        title: "pointwise error |u_h,eps - u|".into(),
+        frame: [0.0, 0.55, 0.6, 1.0],
+        x: Axis::linear("x", -2.0, 2.0),
+        y: Axis::log10("error", elo, ehi),
+        equal_aspect: false,
+        mesh: true,
+        items: vec![Item::Line {
+            points: errs,
+            color: Rgba::palette(1),
+            width: 2,
+            label: None,
+        }],
+    };
+    vec![approximation, error]
+}
+
+fn field_panels(s: &Mollifiers) -> Vec<Panel> {
+    let (exact, approx) = field(s);
+    let d = 2.0 * WINDOW / PROBES_2D as f64;
+    let c = -WINDOW + d / 2.0;
+    let errors: Vec<f64> = approx.iter().zip(&exact).map(|(a, e)| a - e).collect();
+    let emax = errors.iter().fold(1e-300_f64, |m, e| m.max(e.abs()));
+    let panel = |id, title: String, frame, items| Panel {
+        id,
+        title,
+        frame,
+        x: Axis::linear("x", -WINDOW, WINDOW),
+        y: Axis::linear("y", -WINDOW, WINDOW),
+        equal_aspect: true,
+        mesh: true,
+        items,
+    };
+    vec![
+        panel(
+            "approximation",
+            format!(
+                "smoothed particles (eq. 45), h = {}, eps = {}",
+                s.h, s.smoothing.eps
+            ),
+            [0.0, 0.0, 0.3, 1.0],
+            field_cells(&approx, (PROBES_2D, PROBES_2D), (c, c, d, d), 1.0),
+        ),
+        panel(
+            "error",
+            format!("error (red +, blue -), max {emax:.2e}"),
+            [0.3, 0.0, 0.6, 1.0],
+            field_cells(&errors, (PROBES_2D, PROBES_2D), (c, c, d, d), emax),
+        ),
+    ]
+}
+
+fn sweep(s: &Mollifiers) -> Panel {
+    let mut items = Vec::new();
+    let xs: Vec<f64> = SWEEP_EPS.iter().map(|e| log10(*e)).collect();
+    let mut ys = Vec::new();
+    for (r, ratio) in RATIOS.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = xs
+            .iter()
+            .zip(&s.sweep[r])
+            .map(|(x, e)| (*x, log10(*e)))
+            .collect();
+        ys.extend(pts.iter().map(|p| p.1));
+        items.push(Item::Markers {
+            points: pts.clone(),
+            color: Rgba::palette(r),
+            size: 3,
+            label: None,
+        });
+        items.push(Item::Line {
+            points: pts,
+            color: Rgba::palette(r),
+            width: 2,
+            label: Some(format!("h/eps = {ratio}")),
+        });
+    }
+    // C1 eps^r through the overlapping curve at eps = 0.125: the smoothing term of eq. 46.
+    let order = s.sweep_smoothing(1.0).mollifier.order() as f64;
+    if let Some(e0) = s.sweep[0].get(4).copied().filter(|e| e.is_finite()) {
+        let line = |x: f64| log10(e0) + order * (x - log10(0.125));
+        items.push(Item::Line {
+            points: vec![
+                (xs[0], line(xs[0])),
+                (xs[xs.len() - 1], line(xs[xs.len() - 1])),
+            ],
+            color: Rgba::GREY,
+            width: 1,
+            label: Some(format!("C1 eps^{order} (eq. 46)")),
+        });
+    }
+    let (lo, hi) = ys
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let (lo, hi) = if lo.is_finite() {
+        (lo.floor() - 0.5, hi.ceil() + 0.5)
+    } else {
+        (-8.0, 0.0)
+    };
+    let done = s.next >= RATIOS.len() * SWEEP_EPS.len();
+    let note = if done {
+        String::new()
+    } else {
+        " (computing)".into()
+    };
+    Panel {
+        id: "sweep",
+        title: format!(
+            "L2 error against eps, 1-D, {}{note}",
+            s.sweep_smoothing(1.0).mollifier.name()
+        ),
+        frame: [0.6, 0.0, 1.0, 1.0],
+        x: Axis::log10("eps", xs[xs.len() - 1] - 0.1, xs[0] + 0.1),
+        y: Axis::log10("L2 error", lo, hi),
+        equal_aspect: false,
+        mesh: true,
+        items,
+    }
+}

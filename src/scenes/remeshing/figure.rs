@@ -1,0 +1,197 @@
+//! The remeshing scene's figure: the kernels and moment sums, or the flow
+//! experiment (field and particles, error, moments).
+
+use super::Remeshing;
+use crate::kernels::interpolation::moment_sum;
+use crate::kernels::Kernel;
+use crate::render::{field_cells, Axis, Figure, Item, Panel, Rgba};
+use crate::scenes::Series;
+
+pub fn build(s: &Remeshing) -> Figure {
+    let panels = if s.view == "kernels" {
+        kernel_panels(s.kernel)
+    } else {
+        flow_panels(s)
+    };
+    Figure { panels }
+}
+
+fn log10(v: f64) -> f64 {
+    if v > 0.0 {
+        libm::log10(v)
+    } else {
+        f64::NAN
+    }
+}
+
+/// S_k(x) for k = 0..4 over x in [0, 1].
+pub fn moment_series(kernel: Kernel) -> Series {
+    let rows = (0..=200)
+        .map(|i| {
+            let x = i as f64 / 200.0;
+            std::iter::once(x)
+                .chain((0..5).map(|k| moment_sum(kernel, x, k)))
+                .collect()
+        })
+        .collect();
+    Series {
+        name: "moments".into(),
+        columns: ["x", "S0", "S1", "S2", "S3", "S4"]
+            .map(String::from)
+            .to_vec(),
+        rows,
+    }
+}
+
+fn kernel_panels(selected: Kernel) -> Vec<Panel> {
+    let us: Vec<f64> = (0..=700).map(|i| -3.5 + i as f64 * 0.01).collect();
+    let items = Kernel::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, k)| Item::Line {
+            points: us.iter().map(|&u| (u, k.weight(u))).collect(),
+            color: Rgba::palette(i).with_alpha(if *k == selected { 1.0 } else { 0.35 }),
+            width: if *k == selected { 3 } else { 1 },
+            label: Some(format!("{} ({})", k.label(), k.continuity())),
+        })
+        .collect();
+    let kernels = Panel {
+        id: "kernels",
+        title: "interpolation kernels W(u)".into(),
+        frame: [0.0, 0.0, 0.5, 1.0],
+        x: Axis::linear("u = (x - x_j) / h", -3.5, 3.5),
+        y: Axis::linear("W", -0.2, 1.1),
+        equal_aspect: false,
+        mesh: true,
+        items,
+    };
+    let m = moment_series(selected);
+    let moments = Panel {
+        id: "moments",
+        title: format!(
+            "{}: S_k(x) = Σ_j (x - j)^k W(x - j); exact for k < {}",
+            selected.label(),
+            selected.moments()
+        ),
+        frame: [0.5, 0.0, 1.0, 1.0],
+        x: Axis::linear("x", 0.0, 1.0),
+        y: Axis::linear("S_k", -0.4, 1.2),
+        equal_aspect: false,
+        mesh: true,
+        items: (1..=5)
+            .map(|k| Item::Line {
+                points: m.rows.iter().map(|r| (r[0], r[k])).collect(),
+                color: Rgba::palette(k - 1),
+                width: 2,
+                label: Some(format!(
+                    "S{}{}",
+                    k - 1,
+                    if (k - 1) < selected.moments() as usize {
+                        " (conserved)"
+                    } else {
+                        ""
+                    }
+                )),
+            })
+            .collect(),
+    };
+    vec![kernels, moments]
+}
+
+fn flow_panels(s: &Remeshing) -> Vec<Panel> {
+    let n = s.grid.n;
+    let h = s.grid.h;
+    let field = s.mesh_field();
+    let exact = s.exact_field();
+    let errors: Vec<f64> = field.iter().zip(&exact).map(|(a, b)| a - b).collect();
+    let emax = errors.iter().fold(1e-300_f64, |m, e| m.max(e.abs()));
+    let origin = s.grid.origin;
+    let mut items = field_cells(&field, (n, n), (origin, origin, h, h), 1.0);
+    items.push(Item::Markers {
+        points: s
+            .particles
+            .iter()
+            .filter(|p| p.2.abs() > 1e-6 * h * h)
+            .map(|p| (p.0, p.1))
+            .collect(),
+        color: Rgba(40, 40, 40, 0.55),
+        size: 1,
+        label: Some("particles".into()),
+    });
+    let square = |id, title: String, frame, items| Panel {
+        id,
+        title,
+        frame,
+        x: Axis::linear("x", -1.0, 1.0),
+        y: Axis::linear("y", -1.0, 1.0),
+        equal_aspect: true,
+        mesh: true,
+        items,
+    };
+    let every = if s.every == 0 {
+        "never remeshed".to_string()
+    } else {
+        format!("remeshed every {} steps", s.every)
+    };
+    let hist = &s.history;
+    let series = |f: &dyn Fn(&(f64, f64, [f64; 4])) -> f64| {
+        hist.iter()
+            .map(|r| (r.0, log10(f(r).abs())))
+            .collect::<Vec<_>>()
+    };
+    let t_max = s.t().max(s.dt);
+    vec![
+        square(
+            "field",
+            format!(
+                "field on the mesh, t = {:.2}, {} ({})",
+                s.t(),
+                s.kernel.label(),
+                every
+            ),
+            [0.0, 0.0, 0.36, 1.0],
+            items,
+        ),
+        square(
+            "error",
+            format!("error against the exact advection, max {emax:.2e}"),
+            [0.36, 0.0, 0.68, 1.0],
+            field_cells(&errors, (n, n), (origin, origin, h, h), emax),
+        ),
+        Panel {
+            id: "history",
+            title: "L2 error, and the moments remeshing changed".into(),
+            frame: [0.68, 0.0, 1.0, 1.0],
+            x: Axis::linear("t", 0.0, t_max),
+            y: Axis::log10("", -16.5, 0.5),
+            equal_aspect: false,
+            mesh: true,
+            items: vec![
+                Item::Line {
+                    points: series(&|r| r.1),
+                    color: Rgba::palette(0),
+                    width: 2,
+                    label: Some("L2 error".into()),
+                },
+                Item::Line {
+                    points: series(&|r| r.2[0]),
+                    color: Rgba::palette(1),
+                    width: 2,
+                    label: Some("|Δ mass| / mass".into()),
+                },
+                Item::Line {
+                    points: series(&|r| r.2[1]),
+                    color: Rgba::palette(2),
+                    width: 2,
+                    label: Some("|Δ Σ Γx| / mass".into()),
+                },
+                Item::Line {
+                    points: series(&|r| r.2[3]),
+                    color: Rgba::palette(3),
+                    width: 2,
+                    label: Some("|Δ Σ Γ|x|²| / initial".into()),
+                },
+            ],
+        },
+    ]
+}

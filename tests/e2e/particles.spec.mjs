@@ -1,0 +1,43 @@
+// The mollifiers and remeshing scenes: they load clean and react.
+import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
+
+test('mollifiers: loads clean, eps changes the picture, the sweep completes', async ({ watched }) => {
+  const { page, errors, outside } = watched;
+  await page.goto('./?scene=mollifiers');
+  await sceneReady(page);
+  await expect(page.locator('#obs-fitted_order')).toBeVisible({ timeout: 60_000 });
+  const before = await canvasPixels(page);
+  const err = await page.locator('#obs-l2_error').innerText();
+  await page.locator('#param-eps').fill('0.5');
+  await page.locator('#param-eps').press('Enter');
+  await expect.poll(() => canvasPixels(page)).not.toBe(before);
+  expect(await page.locator('#obs-l2_error').innerText()).not.toBe(err);
+  await page.locator('#param-dimension').selectOption('2');
+  await expect(page.locator('#obs-l2_error')).toBeVisible();
+  expect(errors).toEqual([]);
+  expect(outside).toEqual([]);
+});
+
+test('remeshing: changing the kernel changes the moment plot', async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./?scene=remeshing&view=kernels&kernel=linear');
+  await sceneReady(page);
+  const linear = await canvasPixels(page);
+  await page.locator('#param-kernel').selectOption('m4_prime');
+  await expect.poll(() => canvasPixels(page)).not.toBe(linear);
+  await expect(page.locator('#obs-kernel_moments')).toHaveText('3');
+  expect(errors).toEqual([]);
+});
+
+test('remeshing: remesh interval 0 against 1 changes the error readout', async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./?scene=remeshing&flow=vortex&remesh_every=0&steps=60');
+  await sceneReady(page);
+  const never = Number(await page.locator('#obs-l2_error').innerText());
+  await page.goto('./?scene=remeshing&flow=vortex&remesh_every=1&steps=60');
+  await sceneReady(page);
+  const always = Number(await page.locator('#obs-l2_error').innerText());
+  expect(never).toBeGreaterThan(1.2 * always);
+  await expect(page.locator('#obs-remeshes')).toHaveText('60');
+  expect(errors).toEqual([]);
+});
