@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 7] = [
+pub const CASES: [Case; 9] = [
     (
         "stability",
         &[
@@ -64,6 +64,20 @@ pub const CASES: [Case; 7] = [
             ("compensation", "on"),
         ],
         20,
+    ),
+    (
+        "mollifiers",
+        &[("mollifier", "high_order_gaussian"), ("function", "kink")],
+        0,
+    ),
+    (
+        "remeshing",
+        &[
+            ("kernel", "m6_prime"),
+            ("flow", "vortex"),
+            ("remesh_every", "3"),
+        ],
+        30,
     ),
 ];
 

@@ -1,7 +1,7 @@
 //! The remeshing scene's figure: the kernels and moment sums, or the flow
 //! experiment (field and particles, error, moments).
 
-use super::Remeshing;
+use super::{Record, Remeshing};
 use crate::kernels::interpolation::moment_sum;
 use crate::kernels::Kernel;
 use crate::render::{field_cells, Axis, Figure, Item, Panel, Rgba};
@@ -134,7 +134,7 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
         format!("remeshed every {} steps", s.every)
     };
     let hist = &s.history;
-    let series = |f: &dyn Fn(&(f64, f64, [f64; 4])) -> f64| {
+    let series = |f: &dyn Fn(&Record) -> f64| {
         hist.iter()
             .map(|r| (r.0, log10(f(r).abs())))
             .collect::<Vec<_>>()

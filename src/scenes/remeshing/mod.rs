@@ -74,10 +74,13 @@ pub struct Remeshing {
     /// What remeshing alone has changed in each moment, summed over the
     /// remeshings (the flow itself moves the first moments).
     remesh_change: [f64; 4],
-    /// (t, L2 error, remesh_change relative to the initial mass / |x|^2 moment).
-    history: Vec<(f64, f64, [f64; 4])>,
+    history: Vec<Record>,
     remeshes: u64,
 }
+
+/// (t, L2 error, remeshing's change of each moment relative to the initial
+/// mass, or to the initial |x|^2 moment for the last).
+pub type Record = (f64, f64, [f64; 4]);
 
 fn moments(particles: &[(f64, f64, f64)]) -> [f64; 4] {
     particles.iter().fold([0.0; 4], |m, &(x, y, g)| {
