@@ -172,12 +172,16 @@ pub fn field_cells(
 }
 
 impl Figure {
-    /// The first panel alone, filling the frame: a gallery thumbnail.
-    pub fn thumbnail(mut self) -> Figure {
-        self.panels.truncate(1);
-        if let Some(p) = self.panels.first_mut() {
-            p.frame = [0.0, 0.0, 1.0, 1.0];
+    /// Panel `index` alone, filling the frame: a gallery thumbnail.
+    pub fn thumbnail(mut self, index: usize) -> Figure {
+        let mut panel = if index < self.panels.len() {
+            self.panels.swap_remove(index)
+        } else {
+            self.panels.remove(0)
+        };
+        panel.frame = [0.0, 0.0, 1.0, 1.0];
+        Figure {
+            panels: vec![panel],
         }
-        self
     }
 }

@@ -80,6 +80,9 @@ pub struct SceneSpec {
     pub notes: &'static str,
     pub params: &'static [ParamSpec],
     pub build: fn(&Params) -> Box<dyn Scene>,
+    /// The gallery thumbnail: steps to advance from the defaults, and the
+    /// panel to show (one that needs no background sweep).
+    pub thumbnail: (u64, usize),
 }
 
 /// Every scene, in gallery order.

@@ -37,10 +37,12 @@ pub fn mount(root: &Element, message: Option<String>) {
         append(&card, &el("p", "", spec.lesson));
         append(&card, &el("p", "notes", &format!("notes {}", spec.notes)));
         append(&cards, &card);
-        let run = Run::new(spec, Params::defaults(spec.params));
+        let mut run = Run::new(spec, Params::defaults(spec.params));
+        let (steps, panel) = spec.thumbnail;
+        run.advance(steps);
         if let Some(backend) = CanvasBackend::with_canvas_object(thumb) {
             let area = backend.into_drawing_area();
-            let _ = chart::draw(&area, &run.figure().thumbnail(), 1.2);
+            let _ = chart::draw(&area, &run.figure().thumbnail(panel), 1.2);
             let _ = area.present();
         }
     }

@@ -92,6 +92,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     lesson: "Order, energy drift, reversibility, phase-space area, storage and cost against error of every scheme in the notes.",
     notes: "ch.1 sec.2-4, 6.1, 7.1-7.2",
     params: &PARAMS,
+    thumbnail: (600, 0),
     build: |p| Box::new(Integrators::new(p)),
 };
 

@@ -38,6 +38,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     lesson: "Point and smoothed particle approximations, moment conditions, and the overlap condition h/eps < 1.",
     notes: "ch.2 sec.2.1-2.3",
     params: &PARAMS,
+    thumbnail: (0, 0),
     build: |p| Box::new(Mollifiers::new(p)),
 };
 

@@ -53,6 +53,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     lesson: "NGP, linear, quadratic and M4'/M6' kernels, their moments, and remeshing a distorted particle set.",
     notes: "ch.2 sec.2.3",
     params: &PARAMS,
+    thumbnail: (40, 0),
     build: |p| Box::new(Remeshing::new(p)),
 };
 

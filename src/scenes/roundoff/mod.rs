@@ -55,6 +55,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     lesson: "Digits lost in x + u dt, the U-curve where truncation meets round-off, Kahan's remedy, and Verlet's position form.",
     notes: "ch.1 sec.4.2-4.3",
     params: &PARAMS,
+    thumbnail: (0, 2),
     build: |p| Box::new(Roundoff::new(p)),
 };
 

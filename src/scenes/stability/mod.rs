@@ -52,6 +52,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     lesson: "Where z = alpha dt must lie for a scheme not to blow up, and why leapfrog needs Omega dt <= 2.",
     notes: "ch.1 sec.5",
     params: &PARAMS,
+    thumbnail: (0, 0),
     build: |p| Box::new(Stability::new(p)),
 };
 
