@@ -88,6 +88,15 @@ impl Axis {
     }
 }
 
+/// log10 of a value for a log axis; NaN (a break in a line) where it has none.
+pub fn log10(v: f64) -> f64 {
+    if v > 0.0 {
+        libm::log10(v)
+    } else {
+        f64::NAN
+    }
+}
+
 /// Something drawn in a panel, in data coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {

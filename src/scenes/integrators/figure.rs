@@ -2,7 +2,7 @@
 
 use super::sweeps::REVERSAL_STEPS;
 use super::Integrators;
-use crate::render::{Axis, Figure, Item, Panel, Rgba};
+use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
 
 const QUADRANTS: [[f64; 4]; 4] = [
     [0.0, 0.0, 0.5, 0.5],
@@ -19,14 +19,6 @@ pub fn build(s: &Integrators) -> Figure {
         _ => vec![portrait(s), energy(s), area(s), reversal(s)],
     };
     Figure { panels }
-}
-
-fn log10(v: f64) -> f64 {
-    if v > 0.0 {
-        libm::log10(v)
-    } else {
-        f64::NAN
-    }
 }
 
 /// A range holding every finite value, padded; `fallback` if there is none.

@@ -5,7 +5,7 @@ use super::{Mollifiers, RATIOS, SWEEP_EPS, WINDOW};
 use crate::kernels::approximation::{
     l2_error_1d, particles_1d, particles_2d, smoothed_1d, smoothed_2d,
 };
-use crate::render::{field_cells, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{field_cells, log10, Axis, Figure, Item, Panel, Rgba};
 use crate::scenes::Series;
 
 /// Probe points of the 1-D curves and of each side of the 2-D grid.
@@ -20,14 +20,6 @@ pub fn build(s: &Mollifiers) -> Figure {
     };
     panels.push(sweep(s));
     Figure { panels }
-}
-
-fn log10(v: f64) -> f64 {
-    if v > 0.0 {
-        libm::log10(v)
-    } else {
-        f64::NAN
-    }
 }
 
 /// (x, exact, smoothed) along [-2, 2].

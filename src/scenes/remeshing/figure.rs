@@ -4,7 +4,7 @@
 use super::{Record, Remeshing};
 use crate::kernels::interpolation::moment_sum;
 use crate::kernels::Kernel;
-use crate::render::{field_cells, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{field_cells, log10, Axis, Figure, Item, Panel, Rgba};
 use crate::scenes::Series;
 
 pub fn build(s: &Remeshing) -> Figure {
@@ -14,14 +14,6 @@ pub fn build(s: &Remeshing) -> Figure {
         flow_panels(s)
     };
     Figure { panels }
-}
-
-fn log10(v: f64) -> f64 {
-    if v > 0.0 {
-        libm::log10(v)
-    } else {
-        f64::NAN
-    }
 }
 
 /// S_k(x) for k = 0..4 over x in [0, 1].

@@ -2,19 +2,11 @@
 //! the digits each Verlet form loses per update.
 
 use super::{Roundoff, U, X0};
-use crate::render::{Axis, Figure, Item, Panel, Rgba};
+use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
 
 pub fn build(s: &Roundoff) -> Figure {
     Figure {
         panels: vec![ucurve(s), example(s), digits(s)],
-    }
-}
-
-fn log10(v: f64) -> f64 {
-    if v > 0.0 {
-        libm::log10(v)
-    } else {
-        f64::NAN
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::{geometry, Stability};
 use crate::numerics::Complex;
-use crate::render::{Axis, Figure, Item, Panel, Rgba};
+use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
 use crate::stability::locus::Branch;
 use crate::stability::oscillator::{eigenvalues, leapfrog_amplification_matrix, spectral_radius};
 use crate::stability::region::Window;
@@ -115,12 +115,7 @@ fn axis_cross(w: Window) -> Item {
 }
 
 fn log10_abs(x: Complex) -> f64 {
-    let a = x.abs();
-    if a > 0.0 {
-        libm::log10(a)
-    } else {
-        f64::NAN
-    }
+    log10(x.abs())
 }
 
 fn trajectory(s: &Stability) -> Panel {
