@@ -16,6 +16,11 @@ fn stability_core_gives_the_native_digest() {
     assert_eq!(common::digest(), include_str!("fixtures/parity.txt"));
 }
 
+#[wasm_bindgen_test]
+fn in_lj_md_positions_match_native_bit_for_bit() {
+    assert_eq!(common::md_digest(), include_str!("fixtures/parity_md.txt"));
+}
+
 fn pixels(c: &HtmlCanvasElement) -> Vec<u8> {
     let ctx: CanvasRenderingContext2d = c.get_context("2d").unwrap().unwrap().dyn_into().unwrap();
     ctx.get_image_data(0.0, 0.0, c.width() as f64, c.height() as f64)

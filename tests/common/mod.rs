@@ -108,3 +108,39 @@ pub fn digest() -> String {
         })
         .collect()
 }
+
+/// LAMMPS's bench/in.lj (fcc 20^3 cells at rho = 0.8442, 32,000 atoms, rc =
+/// 2.5, skin 0.3, T = 1.44 from a fixed seed, dt = 0.005): 100 velocity
+/// Verlet steps, then an FNV hash of the position bits.
+pub fn md_digest() -> String {
+    use particle_lab::integrators::verlet::VelocityVerlet;
+    use particle_lab::integrators::Integrator;
+    use particle_lab::md::dynamics::LjProblem;
+    use particle_lab::md::lattice::{fcc, thermalise};
+    use particle_lab::md::neighbours::{Geometry, VerletList};
+    use particle_lab::md::{Cutoff, LennardJones};
+    let mut s = fcc(20, 0.8442);
+    thermalise(&mut s, 1.44, 87287);
+    let g = Geometry {
+        dim: 3,
+        edge: s.edge,
+    };
+    let p = LjProblem::new(
+        g,
+        LennardJones::new(2.5, Cutoff::Truncated),
+        Box::new(VerletList::new(0.3)),
+    );
+    let mut vv = VelocityVerlet::default();
+    vv.start(&p, &s.x, &s.v, 0.005).expect("start");
+    for _ in 0..100 {
+        vv.step(&p).expect("step");
+    }
+    let (_, x, _) = vv.state();
+    let h = x.iter().fold(0xcbf29ce484222325_u64, |h, v| {
+        v.to_bits()
+            .to_le_bytes()
+            .iter()
+            .fold(h, |h, b| (h ^ *b as u64).wrapping_mul(0x100000001b3))
+    });
+    format!("in.lj 100 steps {h:016x}\n")
+}

@@ -1,0 +1,87 @@
+//! Lennard-Jones atoms as an integrator `Problem`, so the schemes of
+//! `crate::integrators` (velocity Verlet first) drive MD unchanged. The
+//! neighbour search keeps state (cell lists, the Verlet list), hence the
+//! interior mutability behind `&self`.
+
+use super::neighbours::{Forces, Geometry, NeighbourSearch};
+use super::LennardJones;
+use crate::integrators::Problem;
+use std::cell::RefCell;
+
+pub struct LjProblem {
+    pub geometry: Geometry,
+    pub lj: LennardJones,
+    search: RefCell<Box<dyn NeighbourSearch>>,
+    /// The last force evaluation: energy, virial, pair tests, closest pair.
+    pub last: RefCell<Forces>,
+}
+
+/// Closer than this, a pair is reported: LJ forces there exceed 1e5 and a
+/// step of any usual dt throws the atoms apart.
+pub const CLOSE_APPROACH: f64 = 0.6;
+
+impl LjProblem {
+    pub fn new(geometry: Geometry, lj: LennardJones, search: Box<dyn NeighbourSearch>) -> Self {
+        LjProblem {
+            geometry,
+            lj,
+            search: RefCell::new(search),
+            last: RefCell::new(Forces::default()),
+        }
+    }
+
+    /// The reason to stop, if the last forces came from a near-collision
+    /// or are not finite.
+    pub fn trouble(&self) -> Option<String> {
+        let last = self.last.borrow();
+        if let Some((i, j, r)) = last.closest.filter(|c| c.2 < CLOSE_APPROACH) {
+            return Some(format!(
+                "atoms {i} and {j} are {r:.3e} apart (below {CLOSE_APPROACH})"
+            ));
+        }
+        (!last.energy.is_finite() || last.f.iter().any(|f| !f.is_finite()))
+            .then(|| "the forces are not finite".into())
+    }
+}
+
+impl Problem for LjProblem {
+    fn dim(&self) -> usize {
+        self.last.borrow().f.len().max(1)
+    }
+
+    fn accumulate(&self, x: &[f64], _v: &[f64], _t: f64, scale: f64, out: &mut [f64]) {
+        let mut last = self.last.borrow_mut();
+        self.search
+            .borrow_mut()
+            .forces(&self.geometry, &self.lj, x, &mut last);
+        out.iter_mut()
+            .zip(&last.f)
+            .for_each(|(o, f)| *o += scale * f);
+    }
+
+    /// By central differences of the forces (2 N evaluations): implicit
+    /// schemes on a handful of atoms only.
+    fn jacobian(&self, x: &[f64], v: &[f64], t: f64, da_dx: &mut [f64], da_dv: &mut [f64]) {
+        let n = x.len();
+        let h = 1e-6;
+        let (mut plus, mut minus) = (vec![0.0; n], vec![0.0; n]);
+        let mut probe = x.to_vec();
+        for j in 0..n {
+            probe[j] = x[j] + h;
+            self.acceleration(&probe, v, t, &mut plus);
+            probe[j] = x[j] - h;
+            self.acceleration(&probe, v, t, &mut minus);
+            probe[j] = x[j];
+            for i in 0..n {
+                da_dx[i * n + j] = (plus[i] - minus[i]) / (2.0 * h);
+            }
+        }
+        da_dv.fill(0.0);
+    }
+
+    fn energy(&self, x: &[f64], v: &[f64]) -> f64 {
+        let mut f = vec![0.0; x.len()];
+        self.acceleration(x, v, 0.0, &mut f);
+        self.last.borrow().energy + 0.5 * v.iter().map(|u| u * u).sum::<f64>()
+    }
+}

@@ -1,0 +1,43 @@
+//! Atoms in a periodic box (minimum image), 2-D or 3-D, unit masses.
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct System {
+    pub dim: usize,
+    /// Box edges (the unused third is 1 in 2-D).
+    pub edge: [f64; 3],
+    /// Positions and velocities, dim values per atom.
+    pub x: Vec<f64>,
+    pub v: Vec<f64>,
+}
+
+impl System {
+    pub fn atoms(&self) -> usize {
+        self.x.len() / self.dim
+    }
+
+    pub fn volume(&self) -> f64 {
+        self.edge[..self.dim].iter().product()
+    }
+
+    pub fn density(&self) -> f64 {
+        self.atoms() as f64 / self.volume()
+    }
+
+    /// The minimum-image separation vector component d along axis k.
+    #[inline]
+    pub fn minimum_image(&self, d: f64, k: usize) -> f64 {
+        let l = self.edge[k];
+        d - l * (d / l).round()
+    }
+
+    /// Total momentum per axis.
+    pub fn momentum(&self) -> Vec<f64> {
+        (0..self.dim)
+            .map(|k| self.v.iter().skip(k).step_by(self.dim).sum())
+            .collect()
+    }
+
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.v.iter().map(|v| v * v).sum::<f64>()
+    }
+}

@@ -1,0 +1,173 @@
+//! The MD core against REFERENCE.md ("Lennard-Jones": LAMMPS bench/in.lj at
+//! step 0) and the neighbour searches against each other.
+
+use particle_lab::integrators::verlet::VelocityVerlet;
+use particle_lab::integrators::{Integrator, Problem};
+use particle_lab::md::dynamics::LjProblem;
+use particle_lab::md::lattice::{fcc, hexagonal, thermalise};
+use particle_lab::md::neighbours::*;
+use particle_lab::md::rng::SplitMix64;
+use particle_lab::md::thermo::thermo;
+use particle_lab::md::{Cutoff, LennardJones, System};
+
+fn geometry(s: &System) -> Geometry {
+    Geometry {
+        dim: s.dim,
+        edge: s.edge,
+    }
+}
+
+fn forces(s: &System, lj: &LennardJones, search: &mut dyn NeighbourSearch) -> Forces {
+    let mut f = Forces::default();
+    search.forces(&geometry(s), lj, &s.x, &mut f);
+    f
+}
+
+#[test]
+fn the_in_lj_lattice_at_step_0_gives_the_lammps_energy_and_pressure() {
+    // REFERENCE.md: rho = 0.8442, rc = 2.5 unshifted, T = 1.44;
+    // E_pair = -6.7733681 per atom; P = -5.0197073 (N = 32,000), -5.0199732 (N = 4,000).
+    let lj = LennardJones::new(2.5, Cutoff::Truncated);
+    for (cells, pressure) in [(20, -5.0197073), (10, -5.0199732)] {
+        let mut s = fcc(cells, 0.8442);
+        assert!(
+            (s.edge[0] / cells as f64 - 1.6795962).abs() < 5e-8,
+            "lattice constant {}",
+            s.edge[0] / cells as f64
+        );
+        thermalise(&mut s, 1.44, 87287);
+        let f = forces(&s, &lj, &mut ChainingMesh::new(1.0));
+        let t = thermo(&s, f.energy, f.virial);
+        assert!((t.temperature - 1.44).abs() < 1e-12);
+        assert!(
+            (t.potential_per_atom - -6.7733681).abs() < 5e-8,
+            "N = {}: E_pair {}",
+            s.atoms(),
+            t.potential_per_atom
+        );
+        assert!(
+            (t.pressure - pressure).abs() < 5e-8,
+            "N = {}: P {}",
+            s.atoms(),
+            t.pressure
+        );
+    }
+}
+
+#[test]
+fn every_atom_of_the_lattice_has_54_neighbours_inside_the_cutoff() {
+    let s = fcc(10, 0.8442);
+    let lj = LennardJones::new(2.5, Cutoff::Truncated);
+    let n = s.atoms();
+    let r2 = |i: usize, j: usize| -> f64 {
+        (0..3)
+            .map(|k| s.minimum_image(s.x[i * 3 + k] - s.x[j * 3 + k], k).powi(2))
+            .sum()
+    };
+    let count: Vec<usize> = (0..n)
+        .map(|i| (0..n).filter(|&j| j != i && r2(i, j) < lj.rc2()).count())
+        .collect();
+    assert!(count.iter().all(|&c| c == 54), "{:?}", count.iter().min());
+}
+
+/// A lattice with every coordinate jittered, so no pair sits at a symmetric distance.
+fn jittered(mut s: System, amount: f64, seed: u64) -> System {
+    let mut rng = SplitMix64(seed);
+    s.x.iter_mut()
+        .for_each(|x| *x += amount * (rng.uniform() - 0.5));
+    s
+}
+
+#[test]
+fn all_neighbour_searches_give_the_same_forces() {
+    // Boxes of at least 4 cells per side: with 3, the half shell reaches
+    // every cell and the mesh tests every pair (no saving, still correct).
+    for (s, rc) in [
+        (jittered(fcc(8, 0.8442), 0.3, 1), 2.5),
+        (jittered(hexagonal(24, 14, 0.7), 0.3, 2), 2.5),
+    ] {
+        for cutoff in [Cutoff::Truncated, Cutoff::Shifted, Cutoff::ForceShifted] {
+            let lj = LennardJones::new(rc, cutoff);
+            let reference = forces(&s, &lj, &mut AllPairs);
+            let fmax = reference.f.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+            let mut searches: Vec<Box<dyn NeighbourSearch>> = vec![
+                Box::new(ChainingMesh::new(1.0)),
+                Box::new(ChainingMesh::new(1.3)),
+                Box::new(LinkedList::default()),
+                Box::new(VerletList::new(0.3)),
+            ];
+            for search in &mut searches {
+                let got = forces(&s, &lj, search.as_mut());
+                let worst = got
+                    .f
+                    .iter()
+                    .zip(&reference.f)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    worst <= 1e-12 * fmax,
+                    "{} d={} {cutoff:?}: force differs by {worst:e}",
+                    search.name(),
+                    s.dim
+                );
+                assert!((got.energy - reference.energy).abs() <= 1e-12 * reference.energy.abs());
+                assert!((got.virial - reference.virial).abs() <= 1e-12 * reference.virial.abs());
+                assert!(
+                    got.pair_tests < reference.pair_tests,
+                    "{} tested {} pairs",
+                    search.name(),
+                    got.pair_tests
+                );
+            }
+            let n = s.atoms() as u64;
+            assert_eq!(reference.pair_tests, n * (n - 1) / 2);
+        }
+    }
+}
+
+#[test]
+fn velocity_verlet_md_keeps_momentum_zero_and_a_shifted_energy() {
+    let mut s = fcc(6, 0.8442);
+    thermalise(&mut s, 1.44, 5);
+    let lj = LennardJones::new(2.5, Cutoff::Shifted);
+    let p = LjProblem::new(geometry(&s), lj, Box::new(VerletList::new(0.3)));
+    let mut vv = VelocityVerlet::default();
+    vv.start(&p, &s.x, &s.v, 0.005).unwrap();
+    let e0 = p.energy(&s.x, &s.v);
+    let mut worst_momentum: f64 = 0.0;
+    for _ in 0..500 {
+        vv.step(&p).unwrap();
+        assert_eq!(p.trouble(), None);
+        let (_, _, v) = vv.state();
+        for k in 0..3 {
+            let pk: f64 = v.iter().skip(k).step_by(3).sum();
+            worst_momentum = worst_momentum.max(pk.abs());
+        }
+    }
+    assert!(worst_momentum < 1e-11, "total momentum {worst_momentum:e}");
+    let (_, x, v) = vv.state();
+    let drift = (p.energy(x, v) - e0).abs() / s.atoms() as f64;
+    assert!(drift < 1e-3, "energy per atom moved by {drift}");
+}
+
+#[test]
+fn a_near_collision_is_reported_with_the_pair_and_distance() {
+    let s = System {
+        dim: 3,
+        edge: [10.0, 10.0, 10.0],
+        x: vec![1.0, 1.0, 1.0, 1.05, 1.0, 1.0, 5.0, 5.0, 5.0],
+        v: vec![0.0; 9],
+    };
+    let p = LjProblem::new(
+        geometry(&s),
+        LennardJones::new(2.5, Cutoff::Shifted),
+        Box::new(AllPairs),
+    );
+    let mut f = vec![0.0; 9];
+    p.acceleration(&s.x, &s.v, 0.0, &mut f);
+    let why = p.trouble().expect("a near-collision is trouble");
+    assert!(
+        why.contains("atoms 0 and 1") && why.contains("5.000e-2"),
+        "{why}"
+    );
+}
