@@ -3,8 +3,10 @@
 //! side by side. Timing goes through an injected millisecond clock.
 
 mod integrators;
+mod md;
 
 pub use integrators::integrators;
+pub use md::md;
 
 use serde_json::{json, Value};
 
@@ -81,8 +83,9 @@ pub fn time_per_run(
 pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
     match name {
         "integrators" => Some(integrators(clock)),
+        "md" => Some(md(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 1] = ["integrators"];
+pub const NAMES: [&str; 2] = ["integrators", "md"];
