@@ -366,3 +366,44 @@ fn remeshing_every_step_beats_never_on_the_vortex() {
     let (never, often) = (error("0"), error("2"));
     assert!(never > often, "never {never}, every 2 steps {often}");
 }
+
+#[test]
+fn neighbours_counts_pair_tests_next_to_the_notes_formulas() {
+    let v = json(&[
+        "run",
+        "neighbours",
+        "--set",
+        "n=1600",
+        "--set",
+        "method=chaining_mesh",
+        "--steps",
+        "5",
+    ]);
+    let o = &v["observables"];
+    let (tests, formula) = (
+        o["pair_tests"].as_f64().unwrap(),
+        o["mesh_formula"].as_f64().unwrap(),
+    );
+    // The estimate assumes a uniform gas; the measured count is within 15% of it.
+    assert!(
+        (tests / formula - 1.0).abs() < 0.15,
+        "tests {tests}, 4.5 N^2/M^2 = {formula}"
+    );
+    let all = json(&[
+        "run",
+        "neighbours",
+        "--set",
+        "n=400",
+        "--set",
+        "method=all_pairs",
+        "--steps",
+        "1",
+    ]);
+    assert_eq!(
+        all["observables"]["pair_tests"],
+        all["observables"]["all_pairs_formula"]
+    );
+    let cost = &v["series"]["cost"];
+    assert_eq!(cost["columns"][0], "n");
+    assert_eq!(cost["rows"].as_array().unwrap().len(), 8);
+}

@@ -8,6 +8,7 @@
 
 pub mod integrators;
 pub mod mollifiers;
+pub mod neighbours;
 pub mod params;
 pub mod query;
 pub mod remeshing;
@@ -87,10 +88,11 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 5] = [
+    static SCENES: [SceneSpec; 6] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
+        neighbours::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
     ];

@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 9] = [
+pub const CASES: [Case; 10] = [
     (
         "stability",
         &[
@@ -78,6 +78,11 @@ pub const CASES: [Case; 9] = [
             ("remesh_every", "3"),
         ],
         30,
+    ),
+    (
+        "neighbours",
+        &[("n", "300"), ("method", "verlet_list"), ("seed", "7")],
+        40,
     ),
 ];
 

@@ -1,0 +1,228 @@
+//! Scene `neighbours`: a 2-D Lennard-Jones gas and the neighbour searches
+//! of notes ch.1 sec.6.2. The chaining-mesh cells are drawn; a picked atom
+//! shows the cells and candidates it is tested against; the pair tests per
+//! step are counted next to the notes' estimates; and the cost of a force
+//! evaluation is measured as N grows, for every method.
+
+mod cost;
+mod figure;
+
+use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::integrators::verlet::VelocityVerlet;
+use crate::integrators::Integrator;
+use crate::md::dynamics::LjProblem;
+use crate::md::lattice::{hexagonal, thermalise};
+use crate::md::neighbours::{
+    AllPairs, Cells, ChainingMesh, Geometry, LinkedList, NeighbourSearch, VerletList,
+};
+use crate::md::thermo::thermo;
+use crate::md::{Cutoff, LennardJones, System};
+use crate::render::Figure;
+use cost::CostSweep;
+
+const METHODS: &[(&str, &str)] = &[
+    ("all_pairs", "all pairs"),
+    ("chaining_mesh", "chaining mesh"),
+    ("linked_list", "linked lists (HOC/LL)"),
+    ("verlet_list", "Verlet list"),
+];
+
+static PARAMS: [ParamSpec; 10] = [
+    ParamSpec::integer("n", "atoms N", "400", 16.0, 20000.0)
+        .help("Atoms of the 2-D gas (a hexagonal lattice, then thermalised)."),
+    ParamSpec::number("density", "density", "0.4", 0.05, 0.9)
+        .help("Atoms per unit area (reduced units)."),
+    ParamSpec::number("temperature", "temperature", "1", 0.1, 5.0)
+        .help("Initial temperature (2-D: 2N - 2 degrees of freedom)."),
+    ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 4.0)
+        .help("The Lennard-Jones cutoff (energy-shifted)."),
+    ParamSpec::choice("method", "method", "chaining_mesh", METHODS)
+        .help("How the pairs within rc are found."),
+    ParamSpec::number("cell_factor", "cell size / rc", "1", 1.0, 3.0)
+        .help("Chaining-mesh cells of side at least this times rc."),
+    ParamSpec::number("skin", "Verlet skin", "0.3", 0.05, 1.0)
+        .help("Verlet list radius rc + skin; rebuilt when an atom moved skin/2."),
+    ParamSpec::number("dt", "time step dt", "0.005", 1e-4, 0.02)
+        .log()
+        .help("Velocity Verlet step."),
+    ParamSpec::integer("atom", "picked atom", "0", 0.0, 19999.0)
+        .help("The atom whose cells and candidates are shown (click one)."),
+    ParamSpec::integer("seed", "seed", "1", 0.0, 1e9)
+        .help("Seed of the initial velocities: the same seed, the same run."),
+];
+
+pub const SPEC: SceneSpec = SceneSpec {
+    name: "neighbours",
+    title: "Neighbour search",
+    lesson: "All pairs against the chaining mesh and linked lists (HOC/LL): pair tests counted and timed as N grows.",
+    notes: "ch.1 sec.6.2",
+    params: &PARAMS,
+    thumbnail: (20, 0),
+    build: |p| Box::new(Neighbours::new(p)),
+};
+
+pub fn search(method: &str, cell_factor: f64, skin: f64) -> Box<dyn NeighbourSearch> {
+    match method {
+        "all_pairs" => Box::new(AllPairs),
+        "linked_list" => Box::new(LinkedList::default()),
+        "verlet_list" => Box::new(VerletList::new(skin)),
+        _ => Box::new(ChainingMesh::new(cell_factor)),
+    }
+}
+
+/// A 2-D gas of about n atoms: nx by ny rectangular cells of two atoms.
+pub fn gas(n: usize, density: f64, temperature: f64, seed: u64) -> System {
+    let ny = ((n as f64 / (2.0 * libm::sqrt(3.0))).sqrt().round() as usize).max(1);
+    let nx = (n / (2 * ny)).max(1);
+    let mut s = hexagonal(nx, ny, density);
+    thermalise(&mut s, temperature, seed);
+    s
+}
+
+pub struct Neighbours {
+    system: System,
+    problem: LjProblem,
+    integrator: VelocityVerlet,
+    method: String,
+    cell_factor: f64,
+    atom: usize,
+    steps: u64,
+    cost: CostSweep,
+}
+
+impl Neighbours {
+    pub fn new(p: &Params) -> Self {
+        let system = gas(
+            p.number("n") as usize,
+            p.number("density"),
+            p.number("temperature"),
+            p.number("seed") as u64,
+        );
+        let lj = LennardJones::new(p.number("rc"), Cutoff::Shifted);
+        let method = p.choice("method").to_string();
+        let cell_factor = p.number("cell_factor");
+        let g = Geometry {
+            dim: 2,
+            edge: system.edge,
+        };
+        let problem = LjProblem::new(g, lj, search(&method, cell_factor, p.number("skin")));
+        let mut integrator = VelocityVerlet::default();
+        // The lattice start is never a collision; a failed start shows at the first step.
+        let _ = integrator.start(&problem, &system.x, &system.v, p.number("dt"));
+        let atom = (p.number("atom") as usize).min(system.atoms() - 1);
+        let cost = CostSweep::new(p.number("density"), lj, cell_factor, p.number("skin"));
+        Neighbours {
+            system,
+            problem,
+            integrator,
+            method,
+            cell_factor,
+            atom,
+            steps: 0,
+            cost,
+        }
+    }
+
+    /// The positions now, wrapped into the box.
+    fn positions(&self) -> Vec<f64> {
+        let (_, x, _) = self.integrator.state();
+        x.chunks(2)
+            .flat_map(|p| {
+                [
+                    p[0].rem_euclid(self.system.edge[0]),
+                    p[1].rem_euclid(self.system.edge[1]),
+                ]
+            })
+            .collect()
+    }
+
+    fn cells(&self) -> Option<Cells> {
+        let factor = if self.method == "chaining_mesh" {
+            self.cell_factor
+        } else {
+            1.0
+        };
+        Cells::new(&self.problem.geometry, factor * self.problem.lj.rc)
+    }
+}
+
+impl Scene for Neighbours {
+    fn step(&mut self) -> Result<(), String> {
+        self.integrator
+            .step(&self.problem)
+            .map_err(|e| e.to_string())?;
+        self.steps += 1;
+        match self.problem.trouble() {
+            Some(why) => Err(why),
+            None => Ok(()),
+        }
+    }
+
+    fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
+        self.cost.work(clock, budget_ms)
+    }
+
+    fn observables(&self) -> Vec<Observable> {
+        let last = self.problem.last.borrow();
+        let (_, x, v) = self.integrator.state();
+        let now = System {
+            x: x.to_vec(),
+            v: v.to_vec(),
+            ..self.system.clone()
+        };
+        let t = thermo(&now, last.energy, last.virial);
+        let n = self.system.atoms() as f64;
+        let mut out = vec![
+            Observable::new(
+                "pair_tests",
+                "pair tests in the last force evaluation",
+                last.pair_tests as f64,
+            ),
+            Observable::new(
+                "all_pairs_formula",
+                "all pairs: N(N-1)/2",
+                n * (n - 1.0) / 2.0,
+            ),
+        ];
+        if let Some(c) = self.cells() {
+            let m2 = (c.m[0] * c.m[1]) as f64;
+            out.push(Observable::new("cells", "chaining-mesh cells M1 M2", m2));
+            out.push(Observable::new(
+                "mesh_formula",
+                "chaining mesh with Newton's 3rd law: 4.5 N^2 / (M1 M2) (2-D form of 13.5 N^2/M^3)",
+                4.5 * n * n / m2,
+            ));
+        }
+        out.extend([
+            Observable::new("temperature", "temperature", t.temperature),
+            Observable::new("energy_per_atom", "total energy per atom", t.total_per_atom),
+            Observable::new("pressure", "pressure", t.pressure),
+            Observable::new("atoms", "atoms N", n),
+            Observable::new("cost_progress", "cost sweep progress", self.cost.progress()),
+        ]);
+        out
+    }
+
+    fn series(&self) -> Vec<Series> {
+        vec![self.cost.series()]
+    }
+
+    fn figure(&self) -> Figure {
+        figure::build(self)
+    }
+
+    /// A click in the gas picks the nearest atom.
+    fn drag(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
+        if panel != "gas" {
+            return Vec::new();
+        }
+        let pos = self.positions();
+        let nearest = pos
+            .chunks(2)
+            .enumerate()
+            .map(|(i, p)| (i, (p[0] - x).powi(2) + (p[1] - y).powi(2)))
+            .fold((0, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b })
+            .0;
+        vec![("atom", nearest.to_string())]
+    }
+}
