@@ -407,3 +407,38 @@ fn neighbours_counts_pair_tests_next_to_the_notes_formulas() {
     assert_eq!(cost["columns"][0], "n");
     assert_eq!(cost["rows"].as_array().unwrap().len(), 8);
 }
+
+#[test]
+fn md_prints_a_thermo_series_and_starts_at_the_lammps_lattice_values() {
+    let v = json(&[
+        "run",
+        "md",
+        "--set",
+        "cells=10",
+        "--set",
+        "thermo_every=5",
+        "--steps",
+        "20",
+    ]);
+    let thermo = &v["series"]["thermo"];
+    assert_eq!(
+        thermo["columns"],
+        serde_json::json!(["step", "t", "temp", "e_pair", "ke", "etotal", "press"])
+    );
+    let rows = thermo["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    // Step 0 of in.lj at N = 4,000 (REFERENCE.md): E_pair -6.7733681, P -5.0199732.
+    assert!((rows[0][3].as_f64().unwrap() + 6.7733681).abs() < 5e-8);
+    assert!((rows[0][6].as_f64().unwrap() + 5.0199732).abs() < 5e-8);
+    let with_lrc = json(&["run", "md", "--set", "cells=10", "--set", "lrc=on"]);
+    let e = with_lrc["observables"]["e_pair"].as_f64().unwrap();
+    // REFERENCE.md: U_lrc / N = (8/3) pi rho [1/(3 rc^9) - 1/rc^3].
+    let (rho, rc) = (0.8442_f64, 2.5_f64);
+    let lrc =
+        8.0 / 3.0 * std::f64::consts::PI * rho * (1.0 / (3.0 * rc.powi(9)) - 1.0 / rc.powi(3));
+    assert!(
+        (e - (-6.7733681 + lrc)).abs() < 5e-8,
+        "{e} against {}",
+        -6.7733681 + lrc
+    );
+}

@@ -7,6 +7,7 @@
 //! scene's module re-implements any of it.
 
 pub mod integrators;
+pub mod md;
 pub mod mollifiers;
 pub mod neighbours;
 pub mod params;
@@ -88,11 +89,12 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 6] = [
+    static SCENES: [SceneSpec; 7] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
         neighbours::SPEC,
+        md::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
     ];

@@ -1,0 +1,194 @@
+//! Scene `md`: an NVE run of a 3-D Lennard-Jones state (notes ch.1 sec.7),
+//! velocity Verlet with a Verlet neighbour list, thermodynamics every k
+//! steps as LAMMPS prints them. The default is LAMMPS's bench/in.lj at a
+//! size a page can run.
+
+mod figure;
+
+use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::integrators::verlet::VelocityVerlet;
+use crate::integrators::Integrator;
+use crate::md::dynamics::LjProblem;
+use crate::md::lattice::{fcc, thermalise};
+use crate::md::neighbours::{Geometry, VerletList};
+use crate::md::thermo::{thermo, Thermo};
+use crate::md::{Cutoff, LennardJones, System};
+use crate::render::Figure;
+
+const CUTOFFS: &[(&str, &str)] = &[
+    ("truncated", "plain cut (energy jumps)"),
+    ("shifted", "energy-shifted"),
+    ("force_shifted", "force-shifted"),
+];
+const SWITCH: &[(&str, &str)] = &[("off", "off"), ("on", "on")];
+
+static PARAMS: [ParamSpec; 9] = [
+    ParamSpec::integer("cells", "fcc cells per side", "6", 2.0, 20.0)
+        .help("N = 4 cells^3 atoms (20: LAMMPS's 32,000-atom in.lj)."),
+    ParamSpec::number("density", "density", "0.8442", 0.1, 1.2)
+        .help("Atoms per unit volume (in.lj: 0.8442)."),
+    ParamSpec::number("temperature", "initial temperature", "1.44", 0.05, 5.0)
+        .help("Velocities from the seed, 3N - 3 degrees of freedom."),
+    ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 5.0)
+        .help("The Lennard-Jones cutoff (at most half the box)."),
+    ParamSpec::choice("cutoff", "cutoff treatment", "truncated", CUTOFFS)
+        .help("How u(r) is cut at rc."),
+    ParamSpec::choice("lrc", "long-range correction", "off", SWITCH)
+        .help("Add the tail corrections to the energy and pressure."),
+    ParamSpec::number("dt", "time step dt", "0.005", 1e-4, 0.02)
+        .log()
+        .unit("τ")
+        .help("Velocity Verlet step (in.lj: 0.005)."),
+    ParamSpec::integer("thermo_every", "thermo every k steps", "10", 1.0, 1000.0)
+        .help("How often a thermo line is recorded."),
+    ParamSpec::integer("seed", "seed", "87287", 0.0, 1e9).help("Seed of the initial velocities."),
+];
+
+pub const SPEC: SceneSpec = SceneSpec {
+    name: "md",
+    title: "Lennard-Jones MD",
+    lesson: "An NVE run of a Lennard-Jones solid or liquid: cutoffs, energy conservation and LAMMPS-style thermodynamics.",
+    notes: "ch.1 sec.6.2, 7",
+    params: &PARAMS,
+    thumbnail: (20, 0),
+    build: |p| Box::new(Md::new(p)),
+};
+
+pub struct Md {
+    system: System,
+    problem: LjProblem,
+    integrator: VelocityVerlet,
+    lrc: bool,
+    every: u64,
+    steps: u64,
+    dt: f64,
+    /// (step, thermo) every k steps.
+    history: Vec<(u64, Thermo)>,
+}
+
+impl Md {
+    pub fn new(p: &Params) -> Self {
+        let mut system = fcc(p.number("cells") as usize, p.number("density"));
+        thermalise(
+            &mut system,
+            p.number("temperature"),
+            p.number("seed") as u64,
+        );
+        let cutoff = match p.choice("cutoff") {
+            "shifted" => Cutoff::Shifted,
+            "force_shifted" => Cutoff::ForceShifted,
+            _ => Cutoff::Truncated,
+        };
+        // The minimum image needs rc below half the box.
+        let rc = p.number("rc").min(0.499 * system.edge[0]);
+        let g = Geometry {
+            dim: 3,
+            edge: system.edge,
+        };
+        let problem = LjProblem::new(
+            g,
+            LennardJones::new(rc, cutoff),
+            Box::new(VerletList::new(0.3)),
+        );
+        let mut integrator = VelocityVerlet::default();
+        let dt = p.number("dt");
+        let _ = integrator.start(&problem, &system.x, &system.v, dt);
+        let mut md = Md {
+            system,
+            problem,
+            integrator,
+            lrc: p.choice("lrc") == "on",
+            every: p.number("thermo_every") as u64,
+            steps: 0,
+            dt,
+            history: Vec::new(),
+        };
+        md.record();
+        md
+    }
+
+    fn now(&self) -> Thermo {
+        let (_, x, v) = self.integrator.state();
+        let s = System {
+            x: x.to_vec(),
+            v: v.to_vec(),
+            ..self.system.clone()
+        };
+        let last = self.problem.last.borrow();
+        let mut t = thermo(&s, last.energy, last.virial);
+        if self.lrc {
+            let (n, rho) = (s.atoms(), s.density());
+            t.potential_per_atom += self.problem.lj.energy_correction(n, rho) / n as f64;
+            t.total_per_atom += self.problem.lj.energy_correction(n, rho) / n as f64;
+            t.pressure += self.problem.lj.pressure_correction(rho);
+        }
+        t
+    }
+
+    fn record(&mut self) {
+        let t = self.now();
+        self.history.push((self.steps, t));
+    }
+}
+
+impl Scene for Md {
+    fn step(&mut self) -> Result<(), String> {
+        self.integrator
+            .step(&self.problem)
+            .map_err(|e| e.to_string())?;
+        self.steps += 1;
+        if let Some(why) = self.problem.trouble() {
+            return Err(why);
+        }
+        if self.steps.is_multiple_of(self.every) {
+            self.record();
+        }
+        Ok(())
+    }
+
+    fn observables(&self) -> Vec<Observable> {
+        let t = self.now();
+        vec![
+            Observable::new("atoms", "atoms N", self.system.atoms() as f64),
+            Observable::new("temperature", "temperature", t.temperature),
+            Observable::new("e_pair", "potential energy per atom", t.potential_per_atom),
+            Observable::new("ke", "kinetic energy per atom", t.kinetic_per_atom),
+            Observable::new("etotal", "total energy per atom", t.total_per_atom),
+            Observable::new("pressure", "pressure", t.pressure),
+            Observable::new(
+                "drift",
+                "total energy per atom since step 0",
+                t.total_per_atom - self.history[0].1.total_per_atom,
+            ),
+        ]
+    }
+
+    fn series(&self) -> Vec<Series> {
+        let rows = self
+            .history
+            .iter()
+            .map(|(k, t)| {
+                vec![
+                    *k as f64,
+                    *k as f64 * self.dt,
+                    t.temperature,
+                    t.potential_per_atom,
+                    t.kinetic_per_atom,
+                    t.total_per_atom,
+                    t.pressure,
+                ]
+            })
+            .collect();
+        vec![Series {
+            name: "thermo".into(),
+            columns: ["step", "t", "temp", "e_pair", "ke", "etotal", "press"]
+                .map(String::from)
+                .to_vec(),
+            rows,
+        }]
+    }
+
+    fn figure(&self) -> Figure {
+        figure::build(self)
+    }
+}
