@@ -125,6 +125,7 @@ impl ParamSpec {
         )
     }
 
+    /// A number rounded to an integer.
     pub const fn integer(
         name: &'static str,
         label: &'static str,
@@ -132,17 +133,14 @@ impl ParamSpec {
         min: f64,
         max: f64,
     ) -> Self {
-        Self::base(
-            name,
-            label,
-            default,
-            Kind::Range {
-                min,
-                max,
-                scale: Scale::Linear,
-                integer: true,
-            },
-        )
+        let mut spec = Self::number(name, label, default, min, max);
+        if let Kind::Range {
+            ref mut integer, ..
+        } = spec.kind
+        {
+            *integer = true;
+        }
+        spec
     }
 
     pub const fn choice(
