@@ -6,17 +6,15 @@
 use super::Table;
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
-use crate::md::dynamics::LjProblem;
-use crate::md::lattice::{fcc, thermalise};
-use crate::md::neighbours::{Geometry, VerletList};
-use crate::md::thermo::thermo;
-use crate::md::{Cutoff, LennardJones, System};
+use crate::md::dynamics::{in_lj, LjProblem};
+use crate::md::thermo::thermo_of;
+use crate::md::System;
 
 pub const STEPS: u64 = 100;
 
 fn thermo_row(step: u64, s: &System, p: &LjProblem) -> Vec<String> {
     let last = p.last.borrow();
-    let t = thermo(s, last.energy, last.virial);
+    let t = thermo_of(3, s.volume(), &s.v, last.energy, last.virial);
     vec![
         step.to_string(),
         format!("{:.7}", t.temperature),
@@ -28,17 +26,7 @@ fn thermo_row(step: u64, s: &System, p: &LjProblem) -> Vec<String> {
 }
 
 pub fn md(clock: &dyn Fn() -> f64) -> Table {
-    let mut s = fcc(20, 0.8442);
-    thermalise(&mut s, 1.44, 87287);
-    let g = Geometry {
-        dim: 3,
-        edge: s.edge,
-    };
-    let p = LjProblem::new(
-        g,
-        LennardJones::new(2.5, Cutoff::Truncated),
-        Box::new(VerletList::new(0.3)),
-    );
+    let (s, p) = in_lj(20);
     let mut vv = VelocityVerlet::default();
     let begin = clock();
     vv.start(&p, &s.x, &s.v, 0.005)

@@ -43,11 +43,10 @@ pub trait Problem {
     }
 }
 
-/// Counts force and Jacobian evaluations of the problem it wraps.
+/// Counts the force evaluations of the problem it wraps.
 pub struct Counted<'a> {
     pub inner: &'a dyn Problem,
     forces: Cell<u64>,
-    jacobians: Cell<u64>,
 }
 
 impl<'a> Counted<'a> {
@@ -55,16 +54,11 @@ impl<'a> Counted<'a> {
         Counted {
             inner,
             forces: Cell::new(0),
-            jacobians: Cell::new(0),
         }
     }
 
     pub fn forces(&self) -> u64 {
         self.forces.get()
-    }
-
-    pub fn jacobians(&self) -> u64 {
-        self.jacobians.get()
     }
 }
 
@@ -77,7 +71,6 @@ impl Problem for Counted<'_> {
         self.inner.accumulate(x, v, t, scale, out);
     }
     fn jacobian(&self, x: &[f64], v: &[f64], t: f64, da_dx: &mut [f64], da_dv: &mut [f64]) {
-        self.jacobians.set(self.jacobians.get() + 1);
         self.inner.jacobian(x, v, t, da_dx, da_dv);
     }
     fn velocity_dependent(&self) -> bool {

@@ -3,8 +3,9 @@
 //! neighbour search keeps state (cell lists, the Verlet list), hence the
 //! interior mutability behind `&self`.
 
-use super::neighbours::{Forces, Geometry, NeighbourSearch};
-use super::LennardJones;
+use super::lattice::{fcc, thermalise};
+use super::neighbours::{Forces, Geometry, NeighbourSearch, VerletList};
+use super::{Cutoff, LennardJones, System};
 use crate::integrators::Problem;
 use std::cell::RefCell;
 
@@ -84,4 +85,22 @@ impl Problem for LjProblem {
         self.acceleration(x, v, 0.0, &mut f);
         self.last.borrow().energy + 0.5 * v.iter().map(|u| u * u).sum::<f64>()
     }
+}
+
+/// LAMMPS's bench/in.lj at `cells`^3 fcc cells (20: 32,000 atoms): rho =
+/// 0.8442, T = 1.44 from a fixed seed, rc = 2.5 plain cut, Verlet list with
+/// skin 0.3. The bench, the parity test and the tests start from it.
+pub fn in_lj(cells: usize) -> (System, LjProblem) {
+    let mut s = fcc(cells, 0.8442);
+    thermalise(&mut s, 1.44, 87287);
+    let g = Geometry {
+        dim: 3,
+        edge: s.edge,
+    };
+    let p = LjProblem::new(
+        g,
+        LennardJones::new(2.5, Cutoff::Truncated),
+        Box::new(VerletList::new(0.3)),
+    );
+    (s, p)
 }

@@ -14,15 +14,21 @@ pub struct Thermo {
 }
 
 pub fn thermo(s: &System, potential: f64, virial: f64) -> Thermo {
-    let (n, d) = (s.atoms() as f64, s.dim as f64);
+    thermo_of(s.dim, s.volume(), &s.v, potential, virial)
+}
+
+/// The same from the velocities alone (positions do not enter), so a
+/// running integrator's state needs no copy into a `System`.
+pub fn thermo_of(dim: usize, volume: f64, v: &[f64], potential: f64, virial: f64) -> Thermo {
+    let (n, d) = ((v.len() / dim) as f64, dim as f64);
     let dof = d * n - d;
-    let ke = s.kinetic_energy();
+    let ke = 0.5 * v.iter().map(|u| u * u).sum::<f64>();
     let temperature = 2.0 * ke / dof;
     Thermo {
         temperature,
         potential_per_atom: potential / n,
         kinetic_per_atom: ke / n,
         total_per_atom: (potential + ke) / n,
-        pressure: (dof * temperature + virial) / (d * s.volume()),
+        pressure: (dof * temperature + virial) / (d * volume),
     }
 }

@@ -106,9 +106,7 @@ pub fn digest() -> String {
             // nothing that depends on wall time enters the digest.
             run.finish_work(&|| 0.0);
             let text = run.report(Vec::new()).to_json().to_string();
-            let h = text.bytes().fold(0xcbf29ce484222325_u64, |h, b| {
-                (h ^ b as u64).wrapping_mul(0x100000001b3)
-            });
+            let h = fnv1a(text.as_bytes());
             format!("{scene} {steps} {h:016x} {}\n", text.len())
         })
         .collect()
@@ -120,32 +118,21 @@ pub fn digest() -> String {
 pub fn md_digest() -> String {
     use particle_lab::integrators::verlet::VelocityVerlet;
     use particle_lab::integrators::Integrator;
-    use particle_lab::md::dynamics::LjProblem;
-    use particle_lab::md::lattice::{fcc, thermalise};
-    use particle_lab::md::neighbours::{Geometry, VerletList};
-    use particle_lab::md::{Cutoff, LennardJones};
-    let mut s = fcc(20, 0.8442);
-    thermalise(&mut s, 1.44, 87287);
-    let g = Geometry {
-        dim: 3,
-        edge: s.edge,
-    };
-    let p = LjProblem::new(
-        g,
-        LennardJones::new(2.5, Cutoff::Truncated),
-        Box::new(VerletList::new(0.3)),
-    );
+    let (s, p) = particle_lab::md::dynamics::in_lj(20);
     let mut vv = VelocityVerlet::default();
     vv.start(&p, &s.x, &s.v, 0.005).expect("start");
     for _ in 0..100 {
         vv.step(&p).expect("step");
     }
     let (_, x, _) = vv.state();
-    let h = x.iter().fold(0xcbf29ce484222325_u64, |h, v| {
-        v.to_bits()
-            .to_le_bytes()
-            .iter()
-            .fold(h, |h, b| (h ^ *b as u64).wrapping_mul(0x100000001b3))
-    });
+    let bytes: Vec<u8> = x.iter().flat_map(|v| v.to_bits().to_le_bytes()).collect();
+    let h = fnv1a(&bytes);
     format!("in.lj 100 steps {h:016x}\n")
+}
+
+/// FNV-1a, 64 bits: equal inputs, equal digests, on every target.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf29ce484222325_u64, |h, b| {
+        (h ^ *b as u64).wrapping_mul(0x100000001b3)
+    })
 }

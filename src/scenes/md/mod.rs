@@ -11,7 +11,7 @@ use crate::integrators::Integrator;
 use crate::md::dynamics::LjProblem;
 use crate::md::lattice::{fcc, thermalise};
 use crate::md::neighbours::{Geometry, VerletList};
-use crate::md::thermo::{thermo, Thermo};
+use crate::md::thermo::{thermo_of, Thermo};
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
 
@@ -108,16 +108,11 @@ impl Md {
     }
 
     fn now(&self) -> Thermo {
-        let (_, x, v) = self.integrator.state();
-        let s = System {
-            x: x.to_vec(),
-            v: v.to_vec(),
-            ..self.system.clone()
-        };
+        let (_, _, v) = self.integrator.state();
         let last = self.problem.last.borrow();
-        let mut t = thermo(&s, last.energy, last.virial);
+        let mut t = thermo_of(3, self.system.volume(), v, last.energy, last.virial);
         if self.lrc {
-            let (n, rho) = (s.atoms(), s.density());
+            let (n, rho) = (self.system.atoms(), self.system.density());
             t.potential_per_atom += self.problem.lj.energy_correction(n, rho) / n as f64;
             t.total_per_atom += self.problem.lj.energy_correction(n, rho) / n as f64;
             t.pressure += self.problem.lj.pressure_correction(rho);

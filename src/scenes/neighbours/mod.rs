@@ -15,7 +15,7 @@ use crate::md::lattice::{hexagonal, thermalise};
 use crate::md::neighbours::{
     AllPairs, Cells, ChainingMesh, Geometry, LinkedList, NeighbourSearch, VerletList,
 };
-use crate::md::thermo::thermo;
+use crate::md::thermo::thermo_of;
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
 use cost::CostSweep;
@@ -164,13 +164,8 @@ impl Scene for Neighbours {
 
     fn observables(&self) -> Vec<Observable> {
         let last = self.problem.last.borrow();
-        let (_, x, v) = self.integrator.state();
-        let now = System {
-            x: x.to_vec(),
-            v: v.to_vec(),
-            ..self.system.clone()
-        };
-        let t = thermo(&now, last.energy, last.virial);
+        let (_, _, v) = self.integrator.state();
+        let t = thermo_of(2, self.system.volume(), v, last.energy, last.virial);
         let n = self.system.atoms() as f64;
         let mut out = vec![
             Observable::new(
