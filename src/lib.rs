@@ -5,6 +5,7 @@
 pub mod bench;
 pub mod integrators;
 pub mod kernels;
+pub mod lyapunov;
 pub mod md;
 pub mod numerics;
 pub mod problems;

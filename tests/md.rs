@@ -225,3 +225,54 @@ fn a_4000_atom_liquid_conserves_energy_and_halving_dt_quarters_the_fluctuation()
     let ratio = rms / rms_half;
     assert!(ratio > 2.5, "fluctuation ratio {ratio}");
 }
+
+#[test]
+fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
+    use particle_lab::integrators::explicit::ClassicalRk4;
+    use particle_lab::integrators::verlet::PositionVerlet;
+    use particle_lab::md::nve::{Nve, Scheme};
+    let cases: [(Scheme, Box<dyn Integrator>, usize); 3] = [
+        (
+            Scheme::VelocityVerlet,
+            Box::new(VelocityVerlet::default()),
+            200,
+        ),
+        (
+            Scheme::PositionVerlet,
+            Box::new(PositionVerlet::default()),
+            200,
+        ),
+        (Scheme::Rk4, Box::new(ClassicalRk4::default()), 50),
+    ];
+    for (scheme, mut library, steps) in cases {
+        let (s, p) = particle_lab::md::dynamics::in_lj(5);
+        let dt = 0.005;
+        library.start(&p, &s.x, &s.v, dt).unwrap();
+        let mut nve = Nve::<f64>::new(&s, p.lj, 0.3, scheme, dt).unwrap();
+        for _ in 0..steps {
+            library.step(&p).unwrap();
+            nve.step().unwrap();
+        }
+        let (_, x, v) = library.state();
+        assert!(x == nve.x.as_slice() && v == nve.v.as_slice(), "{scheme:?}");
+        assert_eq!(nve.evaluations, 1 + steps as u64 * scheme.evaluations());
+    }
+}
+
+#[test]
+fn nve_in_f32_follows_f64_to_single_precision_at_first() {
+    use particle_lab::md::nve::{Nve, Scheme};
+    let (s, p) = particle_lab::md::dynamics::in_lj(5);
+    let mut wide = Nve::<f64>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();
+    let mut narrow = Nve::<f32>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();
+    for _ in 0..10 {
+        wide.step().unwrap();
+        narrow.step().unwrap();
+    }
+    let worst = (0..wide.x.len())
+        .map(|i| (wide.x[i] - narrow.x[i] as f64).abs())
+        .fold(0.0, f64::max);
+    // Positions near 8 carry f32 steps of 5e-7; after 10 steps the twins
+    // differ by round-off, not by a different dynamics.
+    assert!(worst > 0.0 && worst < 1e-4, "{worst}");
+}

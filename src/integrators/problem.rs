@@ -101,9 +101,10 @@ impl Split for Counted<'_> {
 }
 
 /// The first-order right-hand side f(y) = (v, a(x, v)) with y = (x, v):
-/// out += scale * f(y).
+/// out += scale * f(y). y holds x and v in halves, so the split needs no
+/// help from the problem (an MD problem learns N at its first evaluation).
 pub fn accumulate_rhs(p: &dyn Problem, y: &[f64], t: f64, scale: f64, out: &mut [f64]) {
-    let n = p.dim();
+    let n = y.len() / 2;
     let (x, v) = y.split_at(n);
     let (ox, ov) = out.split_at_mut(n);
     for (o, vi) in ox.iter_mut().zip(v) {

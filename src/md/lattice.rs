@@ -1,6 +1,7 @@
-//! Initial states: fcc (3-D) and hexagonal (2-D) lattices at a density, and
-//! velocities from a seeded generator with zero total momentum scaled to a
-//! temperature (dim N - dim degrees of freedom, as LAMMPS counts them).
+//! Initial states: fcc and simple cubic (3-D) and hexagonal (2-D) lattices
+//! at a density, and velocities from a seeded generator with zero total
+//! momentum scaled to a temperature (dim N - dim degrees of freedom, as
+//! LAMMPS counts them).
 
 use super::rng::SplitMix64;
 use super::System;
@@ -29,6 +30,40 @@ pub fn fcc(cells: usize, density: f64) -> System {
         }
     }
     let l = cells as f64 * a;
+    System {
+        dim: 3,
+        edge: [l, l, l],
+        v: vec![0.0; x.len()],
+        x,
+    }
+}
+
+/// N atoms on a simple cubic lattice of m^3 sites, m = ceil(N^(1/3)), at
+/// density rho: all sites for a cube number (10^3 in Example 1.5), else
+/// N sites chosen by `seed` so the vacancies are spread through the box.
+pub fn simple_cubic(atoms: usize, density: f64, seed: u64) -> System {
+    let mut m = libm::cbrt(atoms as f64).round() as usize;
+    while m * m * m < atoms {
+        m += 1;
+    }
+    let l = libm::cbrt(atoms as f64 / density);
+    let a = l / m as f64;
+    let mut sites: Vec<usize> = (0..m * m * m).collect();
+    // A partial Fisher-Yates shuffle picks the occupied sites.
+    let mut rng = SplitMix64(seed);
+    if atoms < sites.len() {
+        for i in 0..atoms {
+            let last = sites.len() - 1;
+            let j = i + (rng.uniform() * (sites.len() - i) as f64) as usize;
+            sites.swap(i, j.min(last));
+        }
+        sites.truncate(atoms);
+        sites.sort_unstable();
+    }
+    let x = sites
+        .iter()
+        .flat_map(|&c| [c % m, (c / m) % m, c / (m * m)].map(|k| (k as f64 + 0.5) * a))
+        .collect::<Vec<_>>();
     System {
         dim: 3,
         edge: [l, l, l],

@@ -7,7 +7,11 @@
 pub mod dynamics;
 pub mod lattice;
 pub mod neighbours;
+pub mod nve;
+pub mod pair_forces;
+pub mod pair_list;
 pub mod potential;
+pub mod real;
 pub mod rng;
 pub mod system;
 pub mod thermo;

@@ -6,6 +6,9 @@
 //! Verlet list with a skin, built from cells and rebuilt when any atom has
 //! moved half the skin.
 
+use super::pair_forces::lj_pair_forces;
+use super::pair_list::PairList;
+use super::real::Real;
 use super::LennardJones;
 
 /// The periodic box the positions live in.
@@ -24,11 +27,16 @@ impl Geometry {
         for k in 0..self.dim {
             let l = self.edge[k];
             let mut s = x[i * self.dim + k] - x[j * self.dim + k];
-            s -= l * (s / l).round();
+            s -= l * (s / l).nearest();
             d[k] = s;
             r2 += s * s;
         }
         (r2, d)
+    }
+
+    /// Squared minimum-image distance of atoms i and j.
+    pub fn distance2(&self, x: &[f64], i: usize, j: usize) -> f64 {
+        self.separation(x, i, j).0
     }
 }
 
@@ -165,6 +173,59 @@ impl Cells {
     }
 }
 
+impl Cells {
+    /// The atoms sorted by cell (a counting sort): cell c holds
+    /// `atoms[start[c]..start[c + 1]]`, in increasing index.
+    pub fn sort(&self, g: &Geometry, x: &[f64]) -> (Vec<usize>, Vec<usize>) {
+        let n = x.len() / g.dim;
+        let owner: Vec<usize> = (0..n).map(|i| self.of(g, x, i)).collect();
+        let mut start = vec![0; self.count() + 1];
+        owner.iter().for_each(|&c| start[c + 1] += 1);
+        for c in 0..self.count() {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut atoms = vec![0; n];
+        for (i, &c) in owner.iter().enumerate() {
+            atoms[fill[c]] = i;
+            fill[c] += 1;
+        }
+        (start, atoms)
+    }
+
+    /// The cells of the (2 depth + 1)^dim block around cell c whose offset
+    /// is lexicographically positive (last axis first): each unordered pair
+    /// of cells within the block appears once. Needs m > 2 depth per axis.
+    pub fn forward_block(&self, g: &Geometry, c: usize, depth: usize) -> Vec<usize> {
+        let r = depth as i64;
+        let coord = [
+            c % self.m[0],
+            (c / self.m[0]) % self.m[1],
+            c / (self.m[0] * self.m[1]),
+        ];
+        let span = |k: usize| if k < g.dim { -r..=r } else { 0..=0 };
+        let mut out = Vec::new();
+        for oz in span(2) {
+            for oy in span(1) {
+                for ox in span(0) {
+                    let o = [ox, oy, oz];
+                    let forward = o.iter().rev().find(|&&v| v != 0).is_some_and(|&v| v > 0);
+                    if !forward {
+                        continue;
+                    }
+                    let mut idx = 0;
+                    for k in (0..3).rev() {
+                        let mk = self.m[k] as i64;
+                        idx = idx * mk + (coord[k] as i64 + o[k]).rem_euclid(mk);
+                    }
+                    out.push(idx as usize);
+                }
+            }
+        }
+        out
+    }
+}
+
 /// Forward neighbours: each unordered pair of adjacent cells appears once.
 const HALF_SHELL_3D: [[i64; 3]; 13] = [
     [1, 0, 0],
@@ -206,19 +267,7 @@ impl NeighbourSearch for ChainingMesh {
         let Some(cells) = Cells::new(g, self.factor * lj.rc) else {
             return AllPairs.forces(g, lj, x, out);
         };
-        let n = x.len() / g.dim;
-        let owner: Vec<usize> = (0..n).map(|i| cells.of(g, x, i)).collect();
-        self.start = vec![0; cells.count() + 1];
-        owner.iter().for_each(|&c| self.start[c + 1] += 1);
-        for c in 0..cells.count() {
-            self.start[c + 1] += self.start[c];
-        }
-        let mut fill = self.start.clone();
-        self.atoms = vec![0; n];
-        for (i, &c) in owner.iter().enumerate() {
-            self.atoms[fill[c]] = i;
-            fill[c] += 1;
-        }
+        (self.start, self.atoms) = cells.sort(g, x);
         out.reset(x.len());
         for c in 0..cells.count() {
             let own = &self.atoms[self.start[c]..self.start[c + 1]];
@@ -264,6 +313,29 @@ impl LinkedList {
         }
     }
 
+    /// Every candidate pair once: each atom with the atoms after it on its
+    /// own chain and with the chains of the forward half of its shell.
+    pub fn for_each_candidate(
+        &self,
+        g: &Geometry,
+        cells: &Cells,
+        mut visit: impl FnMut(usize, usize),
+    ) {
+        for q in 0..cells.count() {
+            let shell = cells.half_shell(g, q);
+            for i in self.chain(q) {
+                let mut j = self.ll[i + 1];
+                while j != 0 {
+                    visit(i, j - 1);
+                    j = self.ll[j];
+                }
+                for &d in &shell {
+                    self.chain(d).for_each(|j| visit(i, j));
+                }
+            }
+        }
+    }
+
     fn chain(&self, q: usize) -> ChainIter<'_> {
         ChainIter {
             ll: &self.ll,
@@ -295,112 +367,36 @@ impl NeighbourSearch for LinkedList {
         };
         self.build(g, &cells, x);
         out.reset(x.len());
-        for q in 0..cells.count() {
-            for i in self.chain(q) {
-                // Within the cell: the atoms after i on its chain.
-                let mut j = self.ll[i + 1];
-                while j != 0 {
-                    out.pair(g, lj, x, i, j - 1);
-                    j = self.ll[j];
-                }
-                for d in cells.half_shell(g, q) {
-                    for j in self.chain(d) {
-                        out.pair(g, lj, x, i, j);
-                    }
-                }
-            }
-        }
+        self.for_each_candidate(g, &cells, |i, j| out.pair(g, lj, x, i, j));
     }
     fn name(&self) -> &'static str {
         "linked_list"
     }
 }
 
-/// A Verlet neighbour list of the pairs within rc + skin, found with the
-/// chaining mesh, rebuilt when any atom has moved more than skin / 2 since.
+/// The Verlet list of [`PairList`] with the force loop of
+/// [`lj_pair_forces`] (rebuilt when an atom has moved half the skin).
 pub struct VerletList {
-    pub skin: f64,
-    pairs: Vec<(u32, u32)>,
-    reference: Vec<f64>,
-    pub rebuilds: u64,
+    pub list: PairList,
 }
 
 impl VerletList {
     pub fn new(skin: f64) -> Self {
         VerletList {
-            skin,
-            pairs: Vec::new(),
-            reference: Vec::new(),
-            rebuilds: 0,
+            list: PairList::new(skin),
         }
-    }
-
-    fn needs_rebuild(&self, g: &Geometry, x: &[f64]) -> bool {
-        if self.reference.len() != x.len() {
-            return true;
-        }
-        let limit = 0.25 * self.skin * self.skin;
-        x.chunks(g.dim)
-            .zip(self.reference.chunks(g.dim))
-            .any(|(a, b)| {
-                let d2: f64 = (0..g.dim)
-                    .map(|k| {
-                        let mut s = a[k] - b[k];
-                        s -= g.edge[k] * (s / g.edge[k]).round();
-                        s * s
-                    })
-                    .sum();
-                d2 > limit
-            })
-    }
-
-    fn rebuild(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64]) {
-        let reach = LennardJones::new(lj.rc + self.skin, lj.cutoff);
-        let mut pairs = Vec::new();
-        // Reuse the chaining mesh's pair walk, recording pairs within rc + skin.
-        let mut collect = |i: usize, j: usize| {
-            let (r2, _) = g.separation(x, i, j);
-            if r2 < reach.rc2() {
-                pairs.push((i as u32, j as u32));
-            }
-        };
-        match Cells::new(g, reach.rc) {
-            Some(cells) => {
-                let mut ll = LinkedList::default();
-                ll.build(g, &cells, x);
-                for q in 0..cells.count() {
-                    for i in ll.chain(q) {
-                        let mut j = ll.ll[i + 1];
-                        while j != 0 {
-                            collect(i, j - 1);
-                            j = ll.ll[j];
-                        }
-                        for d in cells.half_shell(g, q) {
-                            ll.chain(d).for_each(|j| collect(i, j));
-                        }
-                    }
-                }
-            }
-            None => {
-                let n = x.len() / g.dim;
-                (0..n).for_each(|i| (i + 1..n).for_each(|j| collect(i, j)));
-            }
-        }
-        self.pairs = pairs;
-        self.reference = x.to_vec();
-        self.rebuilds += 1;
     }
 }
 
 impl NeighbourSearch for VerletList {
     fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
-        if self.needs_rebuild(g, x) {
-            self.rebuild(g, lj, x);
-        }
+        self.list.update(g, lj.rc, x);
         out.reset(x.len());
-        for &(i, j) in &self.pairs {
-            out.pair(g, lj, x, i as usize, j as usize);
-        }
+        let sums = lj_pair_forces(g, lj, &self.list, x, &mut out.f);
+        out.energy = sums.energy;
+        out.virial = sums.virial;
+        out.pair_tests = self.list.len() as u64;
+        out.closest = sums.closest.map(|(i, j, r2)| (i, j, libm::sqrt(r2)));
     }
     fn name(&self) -> &'static str {
         "verlet_list"

@@ -1,6 +1,8 @@
 //! The Lennard-Jones pair potential u(r) = 4 (r^-12 - r^-6) (epsilon =
 //! sigma = 1) cut at rc, in the three treatments a student should compare.
 
+use super::real::Real;
+
 /// How the potential is cut at rc.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Cutoff {
@@ -50,18 +52,26 @@ impl LennardJones {
     /// (f/r) (r_i - r_j). Inlined in the force loops.
     #[inline]
     pub fn pair(&self, r2: f64) -> (f64, f64) {
-        let s2 = 1.0 / r2;
+        self.pair_in(r2)
+    }
+
+    /// The same in the arithmetic of T (f64 or f32; the constants rounded
+    /// to T once).
+    #[inline]
+    pub fn pair_in<T: Real>(&self, r2: T) -> (T, T) {
+        let s2 = T::of(1.0) / r2;
         let s6 = s2 * s2 * s2;
-        let u = 4.0 * s6 * (s6 - 1.0);
-        let f_over_r = 24.0 * s6 * (2.0 * s6 - 1.0) * s2;
+        let u = T::of(4.0) * s6 * (s6 - T::of(1.0));
+        let f_over_r = T::of(24.0) * s6 * (T::of(2.0) * s6 - T::of(1.0)) * s2;
         match self.cutoff {
             Cutoff::Truncated => (u, f_over_r),
-            Cutoff::Shifted => (u - self.u_rc, f_over_r),
+            Cutoff::Shifted => (u - T::of(self.u_rc), f_over_r),
             Cutoff::ForceShifted => {
-                let r = libm::sqrt(r2);
+                let r = r2.sqrt();
+                let du_rc = T::of(self.du_rc);
                 (
-                    u - self.u_rc - (r - self.rc) * self.du_rc,
-                    f_over_r + self.du_rc / r,
+                    u - T::of(self.u_rc) - (r - T::of(self.rc)) * du_rc,
+                    f_over_r + du_rc / r,
                 )
             }
         }

@@ -39,6 +39,29 @@ impl Rgba {
         }
     }
 
+    /// A sequential dark-blue to yellow map of t in [0, 1] (clamped), after
+    /// viridis's end points: magnitudes on a log scale.
+    pub fn sequential(t: f64) -> Rgba {
+        const STOPS: [(f64, f64, f64); 5] = [
+            (68.0, 1.0, 84.0),
+            (59.0, 82.0, 139.0),
+            (33.0, 145.0, 140.0),
+            (94.0, 201.0, 98.0),
+            (253.0, 231.0, 37.0),
+        ];
+        let t = if t.is_finite() {
+            t.clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let x = t * (STOPS.len() - 1) as f64;
+        let k = (x as usize).min(STOPS.len() - 2);
+        let f = x - k as f64;
+        let (a, b) = (STOPS[k], STOPS[k + 1]);
+        let mix = |p: f64, q: f64| (p + (q - p) * f).round() as u8;
+        Rgba(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2), 1.0)
+    }
+
     /// The i-th colour of a palette readable by colour-blind viewers
     /// (Okabe and Ito, 2008), extended by darker tones.
     pub fn palette(i: usize) -> Rgba {

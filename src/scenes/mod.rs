@@ -7,6 +7,7 @@
 //! scene's module re-implements any of it.
 
 pub mod integrators;
+pub mod lyapunov;
 pub mod md;
 pub mod mollifiers;
 pub mod neighbours;
@@ -65,6 +66,12 @@ pub trait Scene {
         None
     }
 
+    /// Takes new values of its live parameters (see [`ParamSpec::live`])
+    /// without starting over; false if it cannot (then it is rebuilt).
+    fn retune(&mut self, _params: &Params) -> bool {
+        false
+    }
+
     /// A drag at data point (x, y) of panel `panel`: the parameter changes it
     /// asks for, as raw values (none by default).
     fn drag(&self, _panel: &str, _x: f64, _y: f64) -> Vec<(&'static str, String)> {
@@ -89,12 +96,13 @@ pub struct SceneSpec {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 7] = [
+    static SCENES: [SceneSpec; 8] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
         neighbours::SPEC,
         md::SPEC,
+        lyapunov::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
     ];

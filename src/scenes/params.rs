@@ -47,6 +47,9 @@ pub struct ParamSpec {
     pub default: &'static str,
     pub help: &'static str,
     pub kind: Kind,
+    /// A view or analysis setting (a fit window, a camera angle): the
+    /// running scene takes it without starting over.
+    pub live: bool,
 }
 
 /// A parameter value.
@@ -102,6 +105,7 @@ impl ParamSpec {
             default,
             help: "",
             kind,
+            live: false,
         }
     }
 
@@ -176,6 +180,12 @@ impl ParamSpec {
 
     pub const fn help(mut self, help: &'static str) -> Self {
         self.help = help;
+        self
+    }
+
+    /// Marks a parameter the running scene takes without a rebuild.
+    pub const fn live(mut self) -> Self {
+        self.live = true;
         self
     }
 

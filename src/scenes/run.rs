@@ -32,6 +32,25 @@ impl Run {
         }
     }
 
+    /// New parameter values: kept in the running scene if only live ones
+    /// changed and the scene takes them, else the scene starts over.
+    /// True if the run went on.
+    pub fn reconfigure(&mut self, params: Params) -> bool {
+        let only_live = self
+            .params
+            .iter()
+            .zip(params.iter())
+            .zip(self.spec.params)
+            .all(|(((_, a), (_, b)), spec)| a == b || spec.live);
+        let kept = only_live && self.scene.retune(&params);
+        if kept {
+            self.params = params;
+        } else {
+            *self = Run::new(self.spec, params);
+        }
+        kept
+    }
+
     pub fn steps(&self) -> u64 {
         self.steps
     }

@@ -246,8 +246,8 @@ fn host_number(
 }
 
 impl Host {
-    /// Applies raw parameter values, rebuilds the scene from step 0, and
-    /// shows what was clamped or refused.
+    /// Applies raw parameter values (the scene starts over unless only live
+    /// ones changed) and shows what was clamped or refused.
     fn set_params(&mut self, changes: &[(&str, String)]) {
         let mut params = self.run.params.clone();
         let parsed = params.apply(changes.iter().map(|(k, v)| (*k, v.as_str())));
@@ -259,7 +259,7 @@ impl Host {
                 .map(|e| format!("ignored: {}", e.message)),
         );
         self.show_messages(&messages);
-        self.run = Run::new(self.spec, params);
+        self.run.reconfigure(params);
         self.sync_controls();
         self.update_url();
         self.dirty = true;

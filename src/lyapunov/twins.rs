@@ -1,0 +1,136 @@
+//! Example 1.5's twin pair: a reference and a copy with two atoms'
+//! velocities changed by +eps and -eps (so the total momentum stays zero),
+//! stepped together, the separation recorded every step.
+
+use crate::md::neighbours::Geometry;
+use crate::md::nve::{Nve, Scheme, Trajectory};
+use crate::md::real::Real;
+use crate::md::{LennardJones, System};
+
+use super::liquid::SKIN;
+
+/// The arithmetic of the two copies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// Both in f64.
+    Double,
+    /// Both in f32 (an eps below f32's spacing of the velocities is lost).
+    Single,
+    /// The reference in f64, the twin in f32: round-off alone separates them.
+    SingleTwin,
+}
+
+pub struct Twins {
+    pub geometry: Geometry,
+    pub reference: Box<dyn Trajectory>,
+    pub twin: Box<dyn Trajectory>,
+    /// The two perturbed atoms.
+    pub perturbed: [usize; 2],
+    pub dt: f64,
+    pub steps: u64,
+    /// (t, D(t)), from t = 0.
+    pub history: Vec<(f64, f64)>,
+    /// |r_i - r'_i|^2 of each atom now.
+    pub per_atom: Vec<f64>,
+}
+
+fn trajectory(
+    s: &System,
+    lj: LennardJones,
+    scheme: Scheme,
+    dt: f64,
+    single: bool,
+) -> Result<Box<dyn Trajectory>, String> {
+    Ok(if single {
+        Box::new(Nve::<f32>::new(s, lj, SKIN, scheme, dt)?)
+    } else {
+        Box::new(Nve::<f64>::new(s, lj, SKIN, scheme, dt)?)
+    })
+}
+
+/// D = sum_i |r_i - r'_i|^2 with the minimum image; each atom's term into
+/// `per_atom`.
+pub fn squared_separation(
+    g: &Geometry,
+    a: &dyn Trajectory,
+    b: &dyn Trajectory,
+    per_atom: &mut [f64],
+) -> f64 {
+    let d = g.dim;
+    let mut total = 0.0;
+    for (i, out) in per_atom.iter_mut().enumerate() {
+        *out = (0..d)
+            .map(|k| {
+                let s = a.position(i * d + k) - b.position(i * d + k);
+                let s = s - g.edge[k] * (s / g.edge[k]).nearest();
+                s * s
+            })
+            .sum();
+        total += *out;
+    }
+    total
+}
+
+impl Twins {
+    pub fn new(
+        s: &System,
+        lj: LennardJones,
+        scheme: Scheme,
+        dt: f64,
+        precision: Precision,
+        eps: f64,
+    ) -> Result<Self, String> {
+        let reference = trajectory(s, lj, scheme, dt, precision == Precision::Single)?;
+        let mut twin = trajectory(s, lj, scheme, dt, precision != Precision::Double)?;
+        let n = s.atoms();
+        let perturbed = [0, n / 2];
+        twin.kick(perturbed[0] * s.dim, eps);
+        twin.kick(perturbed[1] * s.dim, -eps);
+        let mut twins = Twins {
+            geometry: Geometry {
+                dim: s.dim,
+                edge: s.edge,
+            },
+            reference,
+            twin,
+            perturbed,
+            dt,
+            steps: 0,
+            history: Vec::new(),
+            per_atom: vec![0.0; n],
+        };
+        twins.record();
+        Ok(twins)
+    }
+
+    fn record(&mut self) {
+        let d = squared_separation(
+            &self.geometry,
+            self.reference.as_ref(),
+            self.twin.as_ref(),
+            &mut self.per_atom,
+        );
+        self.history.push((self.steps as f64 * self.dt, d));
+    }
+
+    pub fn step(&mut self) -> Result<(), String> {
+        self.reference
+            .step()
+            .map_err(|e| format!("reference: {e}"))?;
+        self.twin.step().map_err(|e| format!("twin: {e}"))?;
+        self.steps += 1;
+        self.record();
+        Ok(())
+    }
+
+    /// D now.
+    pub fn separation(&self) -> f64 {
+        self.history.last().map_or(0.0, |h| h.1)
+    }
+
+    /// True while the two states agree bit for bit (positions and
+    /// velocities, as f64 bit patterns).
+    pub fn identical(&self) -> bool {
+        self.reference.bits() == self.twin.bits()
+    }
+}

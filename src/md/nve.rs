@@ -1,0 +1,286 @@
+//! NVE time stepping of Lennard-Jones atoms in the arithmetic of T (f64 or
+//! f32), allocation-free, with the force loop of [`lj_pair_forces`]:
+//! velocity Verlet and position Verlet (notes ch.1 sec.7.1, the two orders
+//! of the Trotter splitting iL = iL_x + iL_u) and classical RK4 for
+//! contrast (neither symplectic nor time-reversible).
+//!
+//! The schemes of `crate::integrators` run in f64 only; these exist so a
+//! trajectory can be computed in single precision. In f64 each performs
+//! exactly the operations of its `crate::integrators` twin, in the same
+//! order, so the two give the same bits (tested in tests/md.rs).
+
+use super::neighbours::Geometry;
+use super::pair_forces::{lj_pair_forces, PairSums};
+use super::pair_list::PairList;
+use super::real::Real;
+use super::{LennardJones, System};
+use crate::md::dynamics::CLOSE_APPROACH;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scheme {
+    VelocityVerlet,
+    PositionVerlet,
+    Rk4,
+}
+
+impl Scheme {
+    /// Force evaluations per step.
+    pub fn evaluations(self) -> u64 {
+        match self {
+            Scheme::Rk4 => 4,
+            _ => 1,
+        }
+    }
+}
+
+/// Atoms with unit masses in a periodic box, stepped by one scheme.
+#[derive(Clone, Debug)]
+pub struct Nve<T: Real> {
+    pub geometry: Geometry,
+    pub lj: LennardJones,
+    pub scheme: Scheme,
+    pub dt: f64,
+    pub x: Vec<T>,
+    pub v: Vec<T>,
+    /// Forces at x after a velocity Verlet step; stage forces otherwise.
+    a: Vec<T>,
+    /// RK4's stage arguments and weighted sums.
+    stage: [Vec<T>; 4],
+    list: PairList,
+    /// The sums of the last force evaluation.
+    pub last: PairSums,
+    pub evaluations: u64,
+}
+
+/// Forces at x into f, refusing a near-collision or a non-finite state.
+fn evaluate<T: Real>(
+    g: &Geometry,
+    lj: &LennardJones,
+    list: &mut PairList,
+    x: &[T],
+    f: &mut [T],
+) -> Result<PairSums, String> {
+    list.update(g, lj.rc, x);
+    let sums = lj_pair_forces(g, lj, list, x, f);
+    if let Some((i, j, r2)) = sums
+        .closest
+        .filter(|c| c.2 < CLOSE_APPROACH * CLOSE_APPROACH)
+    {
+        return Err(format!(
+            "atoms {i} and {j} are {:.3e} apart (below {CLOSE_APPROACH})",
+            libm::sqrt(r2)
+        ));
+    }
+    if !sums.energy.is_finite() {
+        return Err("the forces are not finite".into());
+    }
+    Ok(sums)
+}
+
+impl<T: Real> Nve<T> {
+    /// The system's state rounded to T; forces evaluated at it.
+    pub fn new(
+        s: &System,
+        lj: LennardJones,
+        skin: f64,
+        scheme: Scheme,
+        dt: f64,
+    ) -> Result<Self, String> {
+        let geometry = Geometry {
+            dim: s.dim,
+            edge: s.edge,
+        };
+        let x: Vec<T> = s.x.iter().map(|&u| T::of(u)).collect();
+        let v: Vec<T> = s.v.iter().map(|&u| T::of(u)).collect();
+        let zeros = vec![T::ZERO; x.len()];
+        let mut list = PairList::new(skin);
+        let mut a = zeros.clone();
+        let last = evaluate(&geometry, &lj, &mut list, &x, &mut a)?;
+        Ok(Nve {
+            geometry,
+            lj,
+            scheme,
+            dt,
+            x,
+            v,
+            a,
+            stage: [zeros.clone(), zeros.clone(), zeros.clone(), zeros],
+            list,
+            last,
+            evaluations: 1,
+        })
+    }
+
+    pub fn atoms(&self) -> usize {
+        self.x.len() / self.geometry.dim
+    }
+
+    /// How often the Verlet list was rebuilt.
+    pub fn rebuilds(&self) -> u64 {
+        self.list.rebuilds
+    }
+
+    pub fn step(&mut self) -> Result<(), String> {
+        match self.scheme {
+            Scheme::VelocityVerlet => self.velocity_verlet(),
+            Scheme::PositionVerlet => self.position_verlet(),
+            Scheme::Rk4 => self.rk4(),
+        }?;
+        self.evaluations += self.scheme.evaluations();
+        Ok(())
+    }
+
+    fn forces_at_x(&mut self) -> Result<(), String> {
+        self.last = evaluate(
+            &self.geometry,
+            &self.lj,
+            &mut self.list,
+            &self.x,
+            &mut self.a,
+        )?;
+        Ok(())
+    }
+
+    /// v += dt/2 a; x += dt v; a = a(x); v += dt/2 a (sec.7.1).
+    fn velocity_verlet(&mut self) -> Result<(), String> {
+        let (half, dt) = (T::of(0.5 * self.dt), T::of(self.dt));
+        for ((x, v), a) in self.x.iter_mut().zip(&mut self.v).zip(&self.a) {
+            *v += half * *a;
+            *x += dt * *v;
+        }
+        self.forces_at_x()?;
+        for (v, a) in self.v.iter_mut().zip(&self.a) {
+            *v += half * *a;
+        }
+        Ok(())
+    }
+
+    /// x += dt/2 v; v += dt a(x); x += dt/2 v (sec.7.1).
+    fn position_verlet(&mut self) -> Result<(), String> {
+        let (half, dt) = (T::of(0.5 * self.dt), T::of(self.dt));
+        for (x, v) in self.x.iter_mut().zip(&self.v) {
+            *x += half * *v;
+        }
+        self.forces_at_x()?;
+        for ((x, v), a) in self.x.iter_mut().zip(&mut self.v).zip(&self.a) {
+            *v += dt * *a;
+            *x += half * *v;
+        }
+        Ok(())
+    }
+
+    /// Classical RK4 on y = (x, v), dy/dt = (v, a(x)): four evaluations.
+    fn rk4(&mut self) -> Result<(), String> {
+        let dt = self.dt;
+        let [arg_x, arg_v, sum_x, sum_v] = &mut self.stage;
+        arg_x.copy_from_slice(&self.x);
+        arg_v.copy_from_slice(&self.v);
+        sum_x.fill(T::ZERO);
+        sum_v.fill(T::ZERO);
+        for (w, next) in [(1.0, 0.5), (2.0, 0.5), (2.0, 1.0), (1.0, 0.0)] {
+            self.last = evaluate(&self.geometry, &self.lj, &mut self.list, arg_x, &mut self.a)?;
+            let (w, h) = (T::of(w), T::of(next * dt));
+            for i in 0..self.x.len() {
+                let (kx, kv) = (arg_v[i], self.a[i]);
+                sum_x[i] += w * kx;
+                arg_x[i] = self.x[i] + h * kx;
+                sum_v[i] += w * kv;
+                arg_v[i] = self.v[i] + h * kv;
+            }
+        }
+        let sixth = T::of(dt / 6.0);
+        for i in 0..self.x.len() {
+            self.x[i] += sixth * sum_x[i];
+            self.v[i] += sixth * sum_v[i];
+        }
+        if self.x.iter().chain(&self.v).all(|u| u.is_finite()) {
+            Ok(())
+        } else {
+            Err("the state is not finite".into())
+        }
+    }
+
+    /// Reverses every velocity (the time-reversal experiment). The forces
+    /// depend on positions only, so velocity Verlet's stored a stays valid.
+    pub fn reverse(&mut self) {
+        self.v.iter_mut().for_each(|u| *u = -*u);
+    }
+
+    /// The potential energy at x (one extra force evaluation unless the
+    /// last one was at x, as after a velocity Verlet step).
+    pub fn potential_energy(&mut self) -> Result<f64, String> {
+        if self.scheme != Scheme::VelocityVerlet {
+            self.forces_at_x()?;
+        }
+        Ok(self.last.energy)
+    }
+
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.v.iter().map(|u| u.wide() * u.wide()).sum::<f64>()
+    }
+
+    /// Position component i in f64 (exact).
+    #[inline]
+    pub fn position(&self, i: usize) -> f64 {
+        self.x[i].wide()
+    }
+}
+
+/// An `Nve` of either precision behind one interface, so a reference in
+/// f64 and a twin in f32 can run side by side.
+pub trait Trajectory {
+    fn step(&mut self) -> Result<(), String>;
+    fn atoms(&self) -> usize;
+    /// Position component i (atom i / dim, axis i % dim) in f64.
+    fn position(&self, i: usize) -> f64;
+    /// Adds dv to velocity component i, in the trajectory's arithmetic.
+    fn kick(&mut self, i: usize, dv: f64);
+    fn reverse(&mut self);
+    fn potential_energy(&mut self) -> Result<f64, String>;
+    fn kinetic_energy(&self) -> f64;
+    fn evaluations(&self) -> u64;
+    fn precision(&self) -> &'static str;
+    /// The raw bits of the state, to prove two runs identical.
+    fn bits(&self) -> Vec<u64>;
+    fn boxed_clone(&self) -> Box<dyn Trajectory>;
+}
+
+impl<T: Real> Trajectory for Nve<T> {
+    fn step(&mut self) -> Result<(), String> {
+        Nve::step(self)
+    }
+    fn atoms(&self) -> usize {
+        Nve::atoms(self)
+    }
+    fn position(&self, i: usize) -> f64 {
+        Nve::position(self, i)
+    }
+    fn kick(&mut self, i: usize, dv: f64) {
+        self.v[i] += T::of(dv);
+    }
+    fn reverse(&mut self) {
+        Nve::reverse(self)
+    }
+    fn potential_energy(&mut self) -> Result<f64, String> {
+        Nve::potential_energy(self)
+    }
+    fn kinetic_energy(&self) -> f64 {
+        Nve::kinetic_energy(self)
+    }
+    fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+    fn precision(&self) -> &'static str {
+        T::NAME
+    }
+    fn bits(&self) -> Vec<u64> {
+        self.x
+            .iter()
+            .chain(&self.v)
+            .map(|u| u.wide().to_bits())
+            .collect()
+    }
+    fn boxed_clone(&self) -> Box<dyn Trajectory> {
+        Box::new(self.clone())
+    }
+}

@@ -1,0 +1,278 @@
+//! The lyapunov scene's figure: the atoms of the reference in 3-D coloured
+//! by their distance from their twins, the separation D(t) with the fit and
+//! its window, and the reversal experiment (or the twins' energies).
+
+use super::view::{box_edges, REACH};
+use super::Lyapunov;
+use crate::lyapunov::exponent;
+use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+
+/// Colour bands of the drift |r_i - r'_i|: one per decade from 1e-12 to 1.
+const LOWEST_DECADE: i32 = -12;
+
+pub fn build(s: &Lyapunov) -> Figure {
+    let mut panels = vec![atoms(s), separation(s)];
+    panels.push(if s.reversal().is_some() {
+        reversal(s)
+    } else {
+        energies(s)
+    });
+    Figure { panels }
+}
+
+fn message_panel(id: &'static str, title: &str, frame: [f64; 4], text: String) -> Panel {
+    Panel {
+        id,
+        title: title.into(),
+        frame,
+        x: Axis::linear("", 0.0, 1.0),
+        y: Axis::linear("", 0.0, 1.0),
+        equal_aspect: false,
+        mesh: false,
+        items: vec![Item::Text {
+            at: (0.05, 0.5),
+            text,
+            color: Rgba::BLACK,
+        }],
+    }
+}
+
+fn atoms(s: &Lyapunov) -> Panel {
+    const FRAME: [f64; 4] = [0.0, 0.0, 0.42, 1.0];
+    let Some(tw) = s.twins() else {
+        return message_panel(
+            "atoms",
+            "atoms",
+            FRAME,
+            "the liquid could not be made".into(),
+        );
+    };
+    let l = s.edge();
+    let n = tw.reference.atoms();
+    let bands = (-LOWEST_DECADE + 1) as usize;
+    let mut points: Vec<Vec<(f64, f64)>> = vec![Vec::new(); bands];
+    for i in 0..n {
+        let p = [0, 1, 2].map(|k| tw.reference.position(3 * i + k).rem_euclid(l) - l / 2.0);
+        let (x, y, _) = s.camera.project(p);
+        let decade = log10(tw.per_atom[i].sqrt()).floor();
+        let b = if decade.is_finite() {
+            (decade as i32 - LOWEST_DECADE).clamp(0, bands as i32 - 1) as usize
+        } else {
+            0
+        };
+        points[b].push((x, y));
+    }
+    let mut items: Vec<Item> = box_edges(l)
+        .into_iter()
+        .map(|[a, b]| {
+            let (pa, pb) = (s.camera.project(a), s.camera.project(b));
+            Item::Line {
+                points: vec![(pa.0, pa.1), (pb.0, pb.1)],
+                color: Rgba::GREY.with_alpha(0.6),
+                width: 1,
+                label: None,
+            }
+        })
+        .collect();
+    let size = if n > 2000 { 2 } else { 3 };
+    // Least drifted first, so the spreading disturbance is drawn on top.
+    items.extend(points.into_iter().enumerate().map(|(b, points)| {
+        let decade = b as i32 + LOWEST_DECADE;
+        Item::Markers {
+            points,
+            color: Rgba::sequential(b as f64 / (bands - 1) as f64),
+            size,
+            label: (decade % 3 == 0).then(|| format!("|Δr| ≥ 1e{decade}")),
+        }
+    }));
+    let half = REACH * l;
+    Panel {
+        id: "atoms",
+        title: format!("{n} atoms coloured by |r_i - r'_i| (drag to turn)"),
+        frame: FRAME,
+        x: Axis::linear("", -half, half),
+        y: Axis::linear("", -half, half),
+        equal_aspect: true,
+        mesh: false,
+        items,
+    }
+}
+
+fn separation(s: &Lyapunov) -> Panel {
+    const FRAME: [f64; 4] = [0.47, 0.0, 1.0, 0.56];
+    let Some(tw) = s.twins() else {
+        return message_panel("separation", "separation", FRAME, String::new());
+    };
+    let n = tw.reference.atoms();
+    let t_end = tw.history.last().map_or(0.0, |h| h.0).max(1.0);
+    let line: Vec<(f64, f64)> = tw.history.iter().map(|&(t, d)| (t, log10(d))).collect();
+    let saturation = log10(exponent::saturation(n, s.edge()));
+    let lowest = line
+        .iter()
+        .map(|p| p.1)
+        .filter(|y| y.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    let y_min = if lowest.is_finite() {
+        lowest.floor()
+    } else {
+        -30.0
+    };
+    let y_max = saturation.ceil() + 1.0;
+    let mut items = Vec::new();
+    let fit = s.fit();
+    if let Some(f) = fit {
+        items.push(Item::Rects {
+            rects: vec![[f.window.0, y_min, f.window.1, y_max]],
+            color: Rgba::palette(4).with_alpha(0.15),
+            label: Some("fit window (drag its edges)".into()),
+        });
+    }
+    let flat = |y: f64, color: Rgba, label: String| Item::Line {
+        points: vec![(0.0, y), (t_end, y)],
+        color,
+        width: 1,
+        label: Some(label),
+    };
+    items.push(flat(saturation, Rgba::GREY, "box scale N L²/4".into()));
+    let delta2 = 2.0 * log10(s.delta_max());
+    if delta2 > y_min && delta2 < y_max {
+        items.push(flat(delta2, Rgba::palette(3), "δmax²".into()));
+    }
+    items.push(Item::Line {
+        points: line,
+        color: Rgba::palette(0),
+        width: 2,
+        label: Some("D(t)".into()),
+    });
+    if let Some(f) = fit {
+        items.push(Item::Line {
+            points: vec![
+                (f.window.0, log10(f.at(f.window.0))),
+                (f.window.1, log10(f.at(f.window.1))),
+            ],
+            color: Rgba::palette(1),
+            width: 3,
+            label: Some(format!("e^(2λt), λ = {:.3}", f.lambda)),
+        });
+    }
+    if tw.separation() == 0.0 && tw.identical() {
+        items.push(Item::Text {
+            at: (0.05 * t_end, y_min + 0.5 * (y_max - y_min)),
+            text: "D = 0: the twins are identical bit for bit".into(),
+            color: Rgba::BLACK,
+        });
+    }
+    Panel {
+        id: "separation",
+        title: format!(
+            "separation Σ|r_i - r'_i|² ({}, {})",
+            tw.reference.precision(),
+            tw.twin.precision()
+        ),
+        frame: FRAME,
+        x: Axis::linear("t", 0.0, t_end),
+        y: Axis::log10("D", y_min, y_max),
+        equal_aspect: false,
+        mesh: true,
+        items,
+    }
+}
+
+fn reversal(s: &Lyapunov) -> Panel {
+    const FRAME: [f64; 4] = [0.47, 0.64, 1.0, 1.0];
+    let Some(r) = s.reversal() else {
+        return message_panel("reversal", "reversal", FRAME, String::new());
+    };
+    let points: Vec<(f64, f64)> = r.results.iter().map(|&(t, d)| (t, log10(d))).collect();
+    let t_end = points.last().map_or(1.0, |p| p.0.max(0.5));
+    let (lo, hi) = points
+        .iter()
+        .filter(|p| p.1.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let (y_min, y_max) = if lo.is_finite() {
+        (lo.floor() - 1.0, hi.ceil() + 1.0)
+    } else {
+        (-30.0, 0.0)
+    };
+    let mut items = vec![
+        Item::Line {
+            points: points.clone(),
+            color: Rgba::palette(2),
+            width: 2,
+            label: Some("D(start, return)".into()),
+        },
+        Item::Markers {
+            points,
+            color: Rgba::palette(2),
+            size: 3,
+            label: None,
+        },
+    ];
+    if let Some(why) = &r.failed {
+        items.push(Item::Text {
+            at: (0.05 * t_end, y_min + 0.5 * (y_max - y_min)),
+            text: format!("stopped: {why}"),
+            color: Rgba::BLACK,
+        });
+    }
+    Panel {
+        id: "reversal",
+        title: "forward T, velocities reversed, back T: distance from the start".into(),
+        frame: FRAME,
+        x: Axis::linear("T", 0.0, t_end),
+        y: Axis::log10("D", y_min, y_max),
+        equal_aspect: false,
+        mesh: true,
+        items,
+    }
+}
+
+fn energies(s: &Lyapunov) -> Panel {
+    const FRAME: [f64; 4] = [0.47, 0.64, 1.0, 1.0];
+    let e = s.energies();
+    let e0 = e.first().map_or(0.0, |r| r[1]);
+    let series = |k: usize| -> Vec<(f64, f64)> { e.iter().map(|r| (r[0], r[k] - e0)).collect() };
+    let (lo, hi) = e
+        .iter()
+        .flat_map(|r| [r[1] - e0, r[2] - e0])
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    let pad = if lo.is_finite() {
+        (0.1 * (hi - lo)).max(1e-6)
+    } else {
+        1.0
+    };
+    let t_end = e.last().map_or(1.0, |r| r[0].max(1.0));
+    let items = vec![
+        Item::Line {
+            points: series(1),
+            color: Rgba::palette(0),
+            width: 2,
+            label: Some("reference".into()),
+        },
+        Item::Line {
+            points: series(2),
+            color: Rgba::palette(1),
+            width: 1,
+            label: Some("twin".into()),
+        },
+    ];
+    Panel {
+        id: "energy",
+        title: "total energy per atom of each copy, change since t = 0".into(),
+        frame: FRAME,
+        x: Axis::linear("t", 0.0, t_end),
+        y: Axis::linear(
+            "ΔE/N",
+            if lo.is_finite() { lo - pad } else { -1.0 },
+            if hi.is_finite() { hi + pad } else { 1.0 },
+        ),
+        equal_aspect: false,
+        mesh: true,
+        items,
+    }
+}
