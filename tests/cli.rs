@@ -442,3 +442,83 @@ fn md_prints_a_thermo_series_and_starts_at_the_lammps_lattice_values() {
         -6.7733681 + lrc
     );
 }
+
+#[test]
+fn lyapunov_prints_the_separation_series_and_the_exponent_fitted_to_it() {
+    let v = json(&[
+        "run",
+        "lyapunov",
+        "--set",
+        "eps=1e-10",
+        "--set",
+        "atoms=512",
+        "--steps",
+        "1200",
+    ]);
+    let o = &v["observables"];
+    let lambda = o["lambda"].as_f64().unwrap();
+    let (from, to) = (
+        o["fit_from"].as_f64().unwrap(),
+        o["fit_to"].as_f64().unwrap(),
+    );
+    let rows = v["series"]["separation"]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 1201);
+    // Refit ln D over the reported window from the printed series.
+    let points: Vec<(f64, f64)> = rows
+        .iter()
+        .map(|r| (r[0].as_f64().unwrap(), r[1].as_f64().unwrap()))
+        .filter(|(t, d)| *t >= from && *t <= to && *d > 0.0)
+        .map(|(t, d)| (t, d.ln()))
+        .collect();
+    let refit = 0.5 * particle_lab::numerics::fit::line(&points).0;
+    assert!(
+        lambda > 0.0 && (refit - lambda).abs() < 1e-9 * lambda,
+        "{lambda} {refit}"
+    );
+    // The notes' horizon from the same numbers.
+    let horizon = o["horizon"].as_f64().unwrap();
+    assert!((horizon - (1.0f64 / 1e-10).ln() / lambda).abs() < 1e-9 * horizon);
+    assert_eq!(o["identical"].as_f64(), Some(0.0));
+}
+
+#[test]
+fn lyapunov_reports_a_collision_as_a_divergence_at_its_step() {
+    let v = json(&[
+        "run",
+        "lyapunov",
+        "--set",
+        "dt=0.02",
+        "--set",
+        "temperature=3",
+        "--set",
+        "density=1.1",
+        "--set",
+        "equilibrate=0",
+        "--steps",
+        "500",
+    ]);
+    assert_eq!(v["status"], "diverged");
+    let at = v["diverged_at"].as_u64().unwrap();
+    assert!(at > 0 && at < 500);
+    assert!(v["reason"].as_str().unwrap().contains("apart (below 0.6)"));
+}
+
+#[test]
+fn a_live_parameter_keeps_the_run_and_any_other_restarts_it() {
+    use particle_lab::scenes::{find, Params, Run};
+    let spec = find("lyapunov").unwrap();
+    let mut p = Params::defaults(spec.params);
+    p.set_raw("atoms", "216").unwrap();
+    p.set_raw("equilibrate", "0.2").unwrap();
+    let mut run = Run::new(spec, p.clone());
+    run.advance(20);
+    let mut turned = p.clone();
+    turned.set_raw("yaw", "-120").unwrap();
+    turned.set_raw("window", "manual").unwrap();
+    assert!(run.reconfigure(turned.clone()));
+    assert_eq!(run.steps(), 20);
+    let mut other = turned;
+    other.set_raw("dt", "0.004").unwrap();
+    assert!(!run.reconfigure(other));
+    assert_eq!(run.steps(), 0);
+}

@@ -106,6 +106,7 @@ mod tests {
         assert!((f.at(0.0) / 1e-20 - 1.0).abs() < 1e-6);
         assert!((horizon(1.5, 1.0, 1e-10) - 23.0259 / 1.5).abs() < 1e-3);
         assert!((tolerable_perturbation(1.5, 1.0, 10.0) - libm::exp(-15.0)).abs() < 1e-15);
-        assert_eq!(auto_window(&history, 1000), Some((1.0, 9.95)));
+        let (from, to) = auto_window(&history, 1000).unwrap();
+        assert!(from == 1.0 && (to - 9.95).abs() < 1e-12, "{from} {to}");
     }
 }

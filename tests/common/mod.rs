@@ -1,5 +1,5 @@
 //! Shared by the native parity test and the wasm test: the same scene runs
-//! (stability, and the integrators with their sweeps)
+//! (every scene, the sweeps and background experiments run to the end)
 //! summarised as one digest, so "the same numbers in wasm as natively"
 //! is checked bit for bit.
 
@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 10] = [
+pub const CASES: [Case; 12] = [
     (
         "stability",
         &[
@@ -83,6 +83,29 @@ pub const CASES: [Case; 10] = [
         "neighbours",
         &[("n", "300"), ("method", "verlet_list"), ("seed", "7")],
         40,
+    ),
+    (
+        "lyapunov",
+        &[
+            ("atoms", "343"),
+            ("equilibrate", "0.5"),
+            ("scheme", "position_verlet"),
+            ("precision", "f32_twin"),
+            ("reversal", "on"),
+            ("reversal_t", "0.5"),
+        ],
+        100,
+    ),
+    (
+        "lyapunov",
+        &[
+            ("atoms", "125"),
+            ("equilibrate", "0.2"),
+            ("scheme", "rk4"),
+            ("precision", "f32"),
+            ("eps", "1e-3"),
+        ],
+        50,
     ),
 ];
 
