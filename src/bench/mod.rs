@@ -3,9 +3,11 @@
 //! side by side. Timing goes through an injected millisecond clock.
 
 mod integrators;
+mod lyapunov;
 mod md;
 
 pub use integrators::integrators;
+pub use lyapunov::lyapunov;
 pub use md::md;
 
 use serde_json::{json, Value};
@@ -84,8 +86,9 @@ pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
     match name {
         "integrators" => Some(integrators(clock)),
         "md" => Some(md(clock)),
+        "lyapunov" => Some(lyapunov(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 2] = ["integrators", "md"];
+pub const NAMES: [&str; 3] = ["integrators", "md", "lyapunov"];

@@ -7,7 +7,7 @@
 //!
 //! One forward run serves every T: at each T a copy goes back.
 
-use super::twins::squared_separation;
+use super::twins::separation_of;
 use crate::md::neighbours::Geometry;
 use crate::md::nve::Trajectory;
 
@@ -26,6 +26,7 @@ pub struct Reversal {
     pub results: Vec<(f64, f64)>,
     pub failed: Option<String>,
     per_atom: Vec<f64>,
+    scratch: (Vec<f64>, Vec<f64>),
 }
 
 /// The first T (time units); each next one is sqrt(2) times longer.
@@ -55,6 +56,7 @@ impl Reversal {
             results: Vec::new(),
             failed: None,
             per_atom: vec![0.0; start.atoms()],
+            scratch: (Vec::new(), Vec::new()),
         }
     }
 
@@ -82,10 +84,11 @@ impl Reversal {
             copy.step()?;
             *left -= 1;
             if *left == 0 {
-                let d = squared_separation(
+                let d = separation_of(
                     &self.geometry,
                     self.initial.as_ref(),
                     copy.as_ref(),
+                    &mut self.scratch,
                     &mut self.per_atom,
                 );
                 let t = self.targets[self.next] as f64 * self.dt;

@@ -32,6 +32,7 @@ pub struct Twins {
     pub history: Vec<(f64, f64)>,
     /// |r_i - r'_i|^2 of each atom now.
     pub per_atom: Vec<f64>,
+    scratch: (Vec<f64>, Vec<f64>),
 }
 
 fn trajectory(
@@ -48,20 +49,15 @@ fn trajectory(
     })
 }
 
-/// D = sum_i |r_i - r'_i|^2 with the minimum image; each atom's term into
-/// `per_atom`.
-pub fn squared_separation(
-    g: &Geometry,
-    a: &dyn Trajectory,
-    b: &dyn Trajectory,
-    per_atom: &mut [f64],
-) -> f64 {
+/// D = sum_i |r_i - r'_i|^2 with the minimum image, from two position
+/// arrays; each atom's term into `per_atom`.
+pub fn squared_separation(g: &Geometry, a: &[f64], b: &[f64], per_atom: &mut [f64]) -> f64 {
     let d = g.dim;
     let mut total = 0.0;
-    for (i, out) in per_atom.iter_mut().enumerate() {
+    for ((out, pa), pb) in per_atom.iter_mut().zip(a.chunks(d)).zip(b.chunks(d)) {
         *out = (0..d)
             .map(|k| {
-                let s = a.position(i * d + k) - b.position(i * d + k);
+                let s = pa[k] - pb[k];
                 let s = s - g.edge[k] * (s / g.edge[k]).nearest();
                 s * s
             })
@@ -69,6 +65,19 @@ pub fn squared_separation(
         total += *out;
     }
     total
+}
+
+/// D between two trajectories now, with scratch buffers for the positions.
+pub fn separation_of(
+    g: &Geometry,
+    a: &dyn Trajectory,
+    b: &dyn Trajectory,
+    scratch: &mut (Vec<f64>, Vec<f64>),
+    per_atom: &mut [f64],
+) -> f64 {
+    a.positions(&mut scratch.0);
+    b.positions(&mut scratch.1);
+    squared_separation(g, &scratch.0, &scratch.1, per_atom)
 }
 
 impl Twins {
@@ -98,16 +107,18 @@ impl Twins {
             steps: 0,
             history: Vec::new(),
             per_atom: vec![0.0; n],
+            scratch: (Vec::new(), Vec::new()),
         };
         twins.record();
         Ok(twins)
     }
 
     fn record(&mut self) {
-        let d = squared_separation(
+        let d = separation_of(
             &self.geometry,
             self.reference.as_ref(),
             self.twin.as_ref(),
+            &mut self.scratch,
             &mut self.per_atom,
         );
         self.history.push((self.steps as f64 * self.dt, d));

@@ -194,9 +194,10 @@ impl Cells {
     }
 
     /// The cells of the (2 depth + 1)^dim block around cell c whose offset
-    /// is lexicographically positive (last axis first): each unordered pair
-    /// of cells within the block appears once. Needs m > 2 depth per axis.
-    pub fn forward_block(&self, g: &Geometry, c: usize, depth: usize) -> Vec<usize> {
+    /// is lexicographically positive (last axis first), with their offsets:
+    /// each unordered pair of cells within the block appears once. Needs
+    /// m > 2 depth per axis.
+    pub fn forward_block(&self, g: &Geometry, c: usize, depth: usize) -> Vec<(usize, [i64; 3])> {
         let r = depth as i64;
         let coord = [
             c % self.m[0],
@@ -218,7 +219,7 @@ impl Cells {
                         let mk = self.m[k] as i64;
                         idx = idx * mk + (coord[k] as i64 + o[k]).rem_euclid(mk);
                     }
-                    out.push(idx as usize);
+                    out.push((idx as usize, o));
                 }
             }
         }
@@ -392,7 +393,7 @@ impl NeighbourSearch for VerletList {
     fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
         self.list.update(g, lj.rc, x);
         out.reset(x.len());
-        let sums = lj_pair_forces(g, lj, &self.list, x, &mut out.f);
+        let sums = lj_pair_forces(g, lj, &self.list, x, &mut out.f, true);
         out.energy = sums.energy;
         out.virial = sums.virial;
         out.pair_tests = self.list.len() as u64;

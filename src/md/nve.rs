@@ -52,16 +52,17 @@ pub struct Nve<T: Real> {
     pub evaluations: u64,
 }
 
-/// Forces at x into f, refusing a near-collision or a non-finite state.
+/// Forces at x into f (with the energy and virial if `sums`), refusing a
+/// near-collision or a non-finite state.
 fn evaluate<T: Real>(
     g: &Geometry,
     lj: &LennardJones,
     list: &mut PairList,
-    x: &[T],
-    f: &mut [T],
+    (x, f): (&[T], &mut [T]),
+    sums: bool,
 ) -> Result<PairSums, String> {
     list.update(g, lj.rc, x);
-    let sums = lj_pair_forces(g, lj, list, x, f);
+    let sums = lj_pair_forces(g, lj, list, x, f, sums);
     if let Some((i, j, r2)) = sums
         .closest
         .filter(|c| c.2 < CLOSE_APPROACH * CLOSE_APPROACH)
@@ -71,7 +72,7 @@ fn evaluate<T: Real>(
             libm::sqrt(r2)
         ));
     }
-    if !sums.energy.is_finite() {
+    if !sums.finite {
         return Err("the forces are not finite".into());
     }
     Ok(sums)
@@ -95,7 +96,7 @@ impl<T: Real> Nve<T> {
         let zeros = vec![T::ZERO; x.len()];
         let mut list = PairList::new(skin);
         let mut a = zeros.clone();
-        let last = evaluate(&geometry, &lj, &mut list, &x, &mut a)?;
+        let last = evaluate(&geometry, &lj, &mut list, (&x, &mut a), true)?;
         Ok(Nve {
             geometry,
             lj,
@@ -130,14 +131,9 @@ impl<T: Real> Nve<T> {
         Ok(())
     }
 
-    fn forces_at_x(&mut self) -> Result<(), String> {
-        self.last = evaluate(
-            &self.geometry,
-            &self.lj,
-            &mut self.list,
-            &self.x,
-            &mut self.a,
-        )?;
+    fn forces_at_x(&mut self, sums: bool) -> Result<(), String> {
+        let (g, lj) = (&self.geometry, &self.lj);
+        self.last = evaluate(g, lj, &mut self.list, (&self.x, &mut self.a), sums)?;
         Ok(())
     }
 
@@ -148,7 +144,7 @@ impl<T: Real> Nve<T> {
             *v += half * *a;
             *x += dt * *v;
         }
-        self.forces_at_x()?;
+        self.forces_at_x(false)?;
         for (v, a) in self.v.iter_mut().zip(&self.a) {
             *v += half * *a;
         }
@@ -161,7 +157,7 @@ impl<T: Real> Nve<T> {
         for (x, v) in self.x.iter_mut().zip(&self.v) {
             *x += half * *v;
         }
-        self.forces_at_x()?;
+        self.forces_at_x(false)?;
         for ((x, v), a) in self.x.iter_mut().zip(&mut self.v).zip(&self.a) {
             *v += dt * *a;
             *x += half * *v;
@@ -178,7 +174,8 @@ impl<T: Real> Nve<T> {
         sum_x.fill(T::ZERO);
         sum_v.fill(T::ZERO);
         for (w, next) in [(1.0, 0.5), (2.0, 0.5), (2.0, 1.0), (1.0, 0.0)] {
-            self.last = evaluate(&self.geometry, &self.lj, &mut self.list, arg_x, &mut self.a)?;
+            let (g, lj) = (&self.geometry, &self.lj);
+            self.last = evaluate(g, lj, &mut self.list, (arg_x, &mut self.a), false)?;
             let (w, h) = (T::of(w), T::of(next * dt));
             for i in 0..self.x.len() {
                 let (kx, kv) = (arg_v[i], self.a[i]);
@@ -206,12 +203,11 @@ impl<T: Real> Nve<T> {
         self.v.iter_mut().for_each(|u| *u = -*u);
     }
 
-    /// The potential energy at x (one extra force evaluation unless the
-    /// last one was at x, as after a velocity Verlet step).
+    /// The potential energy at x: a force evaluation with the sums, not
+    /// counted as a step's work (for velocity Verlet it recomputes the
+    /// stored a at the same x, bit for bit).
     pub fn potential_energy(&mut self) -> Result<f64, String> {
-        if self.scheme != Scheme::VelocityVerlet {
-            self.forces_at_x()?;
-        }
+        self.forces_at_x(true)?;
         Ok(self.last.energy)
     }
 
@@ -233,6 +229,9 @@ pub trait Trajectory {
     fn atoms(&self) -> usize;
     /// Position component i (atom i / dim, axis i % dim) in f64.
     fn position(&self, i: usize) -> f64;
+    /// All positions in f64 into `out` (one call where a loop of
+    /// `position` would be one dynamic call per component).
+    fn positions(&self, out: &mut Vec<f64>);
     /// Adds dv to velocity component i, in the trajectory's arithmetic.
     fn kick(&mut self, i: usize, dv: f64);
     fn reverse(&mut self);
@@ -254,6 +253,10 @@ impl<T: Real> Trajectory for Nve<T> {
     }
     fn position(&self, i: usize) -> f64 {
         Nve::position(self, i)
+    }
+    fn positions(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.x.iter().map(|u| u.wide()));
     }
     fn kick(&mut self, i: usize, dv: f64) {
         self.v[i] += T::of(dv);

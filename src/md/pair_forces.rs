@@ -13,29 +13,36 @@ use super::LennardJones;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PairSums {
     /// Potential energy (summed in f64 whatever the arithmetic: it is read,
-    /// never fed back into the dynamics).
+    /// never fed back into the dynamics); NaN unless asked for.
     pub energy: f64,
-    /// W = sum over pairs of r_ij . f_ij.
+    /// W = sum over pairs of r_ij . f_ij; NaN unless asked for.
     pub virial: f64,
     /// The closest pair within rc and its squared distance.
     pub closest: Option<(usize, usize, f64)>,
+    /// Whether every force came out finite.
+    pub finite: bool,
 }
 
-/// f = the Lennard-Jones forces on atoms at x (dim values per atom).
+/// f = the Lennard-Jones forces on atoms at x (dim values per atom), and
+/// with `sums` the energy and virial too (a tenth of the cost: a run that
+/// reads them every k steps asks only then).
 pub fn lj_pair_forces<T: Real>(
     g: &Geometry,
     lj: &LennardJones,
     list: &PairList,
     x: &[T],
     f: &mut [T],
+    sums: bool,
 ) -> PairSums {
-    match g.dim {
-        2 => forces_in::<T, 2>(g, lj, list, x, f),
-        _ => forces_in::<T, 3>(g, lj, list, x, f),
+    match (g.dim, sums) {
+        (2, true) => forces_in::<T, 2, true>(g, lj, list, x, f),
+        (2, false) => forces_in::<T, 2, false>(g, lj, list, x, f),
+        (_, true) => forces_in::<T, 3, true>(g, lj, list, x, f),
+        (_, false) => forces_in::<T, 3, false>(g, lj, list, x, f),
     }
 }
 
-fn forces_in<T: Real, const D: usize>(
+fn forces_in<T: Real, const D: usize, const SUMS: bool>(
     g: &Geometry,
     lj: &LennardJones,
     list: &PairList,
@@ -49,7 +56,8 @@ fn forces_in<T: Real, const D: usize>(
     let inverse: [T; D] = std::array::from_fn(|k| T::of(1.0 / g.edge[k]));
     let rc2 = T::of(lj.rc2());
     let (mut energy, mut virial) = (0.0, 0.0);
-    let mut closest = (0, 0, f64::INFINITY);
+    let mut closest = (0, 0, lj.rc2());
+    let (zero, one) = (T::ZERO, T::of(1.0));
     for i in 0..xs.len().min(list.atoms()) {
         let xi = xs[i];
         let mut fi = [T::ZERO; D];
@@ -62,15 +70,20 @@ fn forces_in<T: Real, const D: usize>(
                 d[k] = s - edge[k] * (s * inverse[k]).nearest();
                 r2 += d[k] * d[k];
             }
-            if r2 >= rc2 {
-                continue;
-            }
             if r2.wide() < closest.2 {
                 closest = (i, j, r2.wide());
             }
+            // Pairs in the skin (rc <= r < rc + skin) get the force times
+            // 0: a select instead of a branch taken a third of the time at
+            // random, which costs more than the arithmetic it would skip.
+            // Adding +-0 leaves every sum's bits as skipping would.
+            let inside = if r2 < rc2 { one } else { zero };
             let (u, f_over_r) = lj.pair_in(r2);
-            energy += u.wide();
-            virial += (f_over_r * r2).wide();
+            let (u, f_over_r) = (u * inside, f_over_r * inside);
+            if SUMS {
+                energy += u.wide();
+                virial += (f_over_r * r2).wide();
+            }
             for k in 0..D {
                 let fk = f_over_r * d[k];
                 fi[k] += fk;
@@ -81,9 +94,13 @@ fn forces_in<T: Real, const D: usize>(
             fs[i][k] += fi[k];
         }
     }
+    // Infinities and NaNs survive a sum: one pass finds any.
+    let total = fs.iter().flatten().fold(T::ZERO, |a, &b| a + b);
+    let unread = |v: f64| if SUMS { v } else { f64::NAN };
     PairSums {
-        energy,
-        virial,
-        closest: closest.2.is_finite().then_some(closest),
+        energy: unread(energy),
+        virial: unread(virial),
+        closest: (closest.2 < lj.rc2()).then_some(closest),
+        finite: total.is_finite(),
     }
 }

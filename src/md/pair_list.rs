@@ -1,7 +1,7 @@
 //! The Verlet neighbour list (notes sec.6.2; Verlet 1967): every pair closer
-//! than rc + skin, found with the linked-list cells of sec.6.2.2 and kept
-//! until some atom has moved half the skin, so no pair inside rc can be
-//! missed in between.
+//! than rc + skin, found with cells (sec.6.2.1) and kept until two atoms
+//! together may have moved the skin, so no pair inside rc can be missed
+//! in between.
 //!
 //! The list is canonical: compressed rows, partners of atom i (all j > i)
 //! in increasing order. The pairs inside rc, and therefore the order in
@@ -62,25 +62,28 @@ impl PairList {
         true
     }
 
-    /// True once any atom is more than skin / 2 from where it was at the
-    /// last build (minimum image: positions are not wrapped).
+    /// True once two atoms may have closed the skin: a pair approaches by
+    /// at most the sum of its atoms' displacements, so the list holds
+    /// while the two largest displacements since the build sum to less
+    /// than the skin (sharper than "any atom moved skin / 2", and as safe).
     fn needs_rebuild<T: Real>(&self, g: &Geometry, x: &[T]) -> bool {
         if self.reference.len() != x.len() {
             return true;
         }
-        let limit = 0.25 * self.skin * self.skin;
-        x.chunks(g.dim)
-            .zip(self.reference.chunks(g.dim))
-            .any(|(a, b)| {
-                let d2: f64 = (0..g.dim)
-                    .map(|k| {
-                        let s = a[k].wide() - b[k];
-                        let s = s - g.edge[k] * (s / g.edge[k]).nearest();
-                        s * s
-                    })
-                    .sum();
-                d2 > limit
-            })
+        let (mut first, mut second) = (0.0_f64, 0.0_f64);
+        for (a, b) in x.chunks(g.dim).zip(self.reference.chunks(g.dim)) {
+            let d2: f64 = (0..g.dim)
+                .map(|k| {
+                    let s = a[k].wide() - b[k];
+                    let s = s - g.edge[k] * (s / g.edge[k]).nearest();
+                    s * s
+                })
+                .sum();
+            if d2 > second {
+                (first, second) = if d2 > first { (d2, first) } else { (first, d2) };
+            }
+        }
+        libm::sqrt(first) + libm::sqrt(second) >= self.skin
     }
 
     fn rebuild(&mut self, g: &Geometry, reach: f64, x: &[f64]) {
@@ -117,27 +120,19 @@ impl PairList {
 /// reach / STENCIL and the forward half of a block STENCIL cells deep: in
 /// a small box (1,000 atoms: 3 cells of side >= reach per axis, so the 13
 /// forward cells are every cell) this tests about a third of the pairs
-/// cells of side reach would. The positions are copied in cell order so
-/// the inner loop reads them in sequence.
+/// cells of side reach would. Positions are wrapped into the box and
+/// copied in cell order, so a pair's periodic image is the shift of its
+/// two cells (no rounding per pair), and a stencil cell wholly beyond an
+/// atom's reach is skipped.
 fn candidates<const D: usize>(g: &Geometry, reach: f64, x: &[f64], pairs: &mut Vec<(u32, u32)>) {
     let n = x.len() / D;
     let reach2 = reach * reach;
-    let close = |a: &[f64; D], b: &[f64; D]| {
-        let mut r2 = 0.0;
-        for k in 0..D {
-            let s = a[k] - b[k];
-            let s = s - g.edge[k] * (s / g.edge[k]).nearest();
-            r2 += s * s;
-        }
-        r2 < reach2
-    };
     let cells =
         Cells::new(g, reach / STENCIL as f64).filter(|c| c.m[..D].iter().all(|&m| m > 2 * STENCIL));
     let Some(cells) = cells else {
-        let (xs, _) = x.as_chunks::<D>();
         for i in 0..n {
             for j in i + 1..n {
-                if close(&xs[i], &xs[j]) {
+                if g.distance2(x, i, j) < reach2 {
                     pairs.push((i as u32, j as u32));
                 }
             }
@@ -146,26 +141,105 @@ fn candidates<const D: usize>(g: &Geometry, reach: f64, x: &[f64], pairs: &mut V
     };
     let (start, atoms) = cells.sort(g, x);
     let (xs, _) = x.as_chunks::<D>();
-    let sorted: Vec<[f64; D]> = atoms.iter().map(|&i| xs[i]).collect();
+    let wrapped: Vec<[f64; D]> = atoms
+        .iter()
+        .map(|&i| std::array::from_fn(|k| xs[i][k].rem_euclid(g.edge[k])))
+        .collect();
+    // Each atom's place inside its own cell.
+    let local: Vec<[f64; D]> = wrapped
+        .iter()
+        .map(|w| {
+            std::array::from_fn(|k| {
+                let c = (w[k] / cells.side[k]).floor().min(cells.m[k] as f64 - 1.0);
+                w[k] - c * cells.side[k]
+            })
+        })
+        .collect();
+    let close = |a: &[f64; D], b: &[f64; D], shift: &[f64; D]| {
+        let mut r2 = 0.0;
+        for k in 0..D {
+            let s = a[k] - b[k] + shift[k];
+            r2 += s * s;
+        }
+        r2 < reach2
+    };
     let mut push = |a: usize, b: usize| {
         let (i, j) = (atoms[a] as u32, atoms[b] as u32);
         pairs.push((i.min(j), i.max(j)));
     };
     for c in 0..cells.count() {
-        let stencil = cells.forward_block(g, c, STENCIL);
+        let coord = [
+            c % cells.m[0],
+            (c / cells.m[0]) % cells.m[1],
+            c / (cells.m[0] * cells.m[1]),
+        ];
+        let stencil: Vec<StencilCell<D>> = cells
+            .forward_block(g, c, STENCIL)
+            .into_iter()
+            .map(|(d, o)| {
+                (
+                    d,
+                    gap_lines(&o, &cells.side),
+                    image_shift(&coord, &o, &cells.m, &g.edge),
+                )
+            })
+            .collect();
         for a in start[c]..start[c + 1] {
             for b in a + 1..start[c + 1] {
-                if close(&sorted[a], &sorted[b]) {
+                if close(&wrapped[a], &wrapped[b], &[0.0; D]) {
                     push(a, b);
                 }
             }
-            for &d in &stencil {
-                for b in start[d]..start[d + 1] {
-                    if close(&sorted[a], &sorted[b]) {
+            for (d, lines, shift) in &stencil {
+                let u = &local[a];
+                let gap2: f64 = (0..D)
+                    .map(|k| (lines[k].0 + lines[k].1 * u[k]).powi(2))
+                    .sum();
+                if gap2 >= reach2 {
+                    continue;
+                }
+                for b in start[*d]..start[*d + 1] {
+                    if close(&wrapped[a], &wrapped[b], shift) {
                         push(a, b);
                     }
                 }
             }
         }
     }
+}
+
+/// A stencil cell: its index, its gap lines (see `gap_lines`) and the
+/// image shift of its atoms (see `image_shift`).
+type StencilCell<const D: usize> = (usize, [(f64, f64); D], [f64; D]);
+
+/// What to add to w_a - w_b (wrapped positions) for the image of an atom
+/// in the cell `o` away from cell `coord`: -L where the neighbour cell
+/// wrapped past the far face, +L past the near one.
+fn image_shift<const D: usize>(
+    coord: &[usize; 3],
+    o: &[i64; 3],
+    m: &[usize; 3],
+    edge: &[f64; 3],
+) -> [f64; D] {
+    std::array::from_fn(|k| {
+        let c = coord[k] as i64 + o[k];
+        if c >= m[k] as i64 {
+            -edge[k]
+        } else if c < 0 {
+            edge[k]
+        } else {
+            0.0
+        }
+    })
+}
+
+/// The gap along each axis from a point at u inside its cell to the cell
+/// `o` cells away, as a + b u: (o side - u) ahead, (u - (o + 1) side)
+/// behind, 0 level with it.
+fn gap_lines<const D: usize>(o: &[i64; 3], side: &[f64; 3]) -> [(f64, f64); D] {
+    std::array::from_fn(|k| match o[k] {
+        0 => (0.0, 0.0),
+        n if n > 0 => (n as f64 * side[k], -1.0),
+        n => (-((n + 1) as f64) * side[k], 1.0),
+    })
 }

@@ -3,6 +3,7 @@
 use super::{Axis, Figure, Item, Panel, Rgba};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Where a panel's plotting area landed, in backend pixels, with its data
 /// ranges: what a pointer handler needs to turn a click into data.
@@ -96,8 +97,16 @@ fn draw_panel<DB: DrawingBackend>(
         .y_label_area_size(m.left)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)
         .map_err(|e| e.to_string())?;
-    let x_fmt = tick_formatter(p.x.log10);
-    let y_fmt = tick_formatter(p.y.log10);
+    let x_fmt = tick_formatter(&Axis {
+        min: x.0,
+        max: x.1,
+        ..p.x.clone()
+    });
+    let y_fmt = tick_formatter(&Axis {
+        min: y.0,
+        max: y.1,
+        ..p.y.clone()
+    });
     if p.mesh {
         chart
             .configure_mesh()
@@ -116,20 +125,14 @@ fn draw_panel<DB: DrawingBackend>(
     }
 
     let bounds = (x, y);
-    let mut labelled = false;
+    let mut legend = Vec::new();
     for item in &p.items {
-        labelled |= draw_item(&mut chart, item, bounds, scale)?;
+        if let Some(entry) = draw_item(&mut chart, item, bounds, scale)? {
+            legend.push(entry);
+        }
     }
-    if labelled {
-        chart
-            .configure_series_labels()
-            .label_font(font(11.0))
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(|e| e.to_string())?;
-    }
+    draw_legend(&chart.plotting_area().strip_coord_spec(), &legend, scale)
+        .map_err(|e| e.to_string())?;
     let (px, py) = chart.plotting_area().get_pixel_range();
     Ok(PanelLayout {
         id: p.id,
@@ -147,29 +150,32 @@ type Chart<'a, DB> = ChartContext<
 >;
 type Bounds = ((f64, f64), (f64, f64));
 
-/// Draws one item; true if it added a legend entry.
+/// A legend line: its text and the colour of its swatch.
+type Entry = (String, RGBAColor);
+
+/// Draws one item; its legend entry if it has a label.
 fn draw_item<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     item: &Item,
     bounds: Bounds,
     scale: f64,
-) -> Result<bool, String> {
+) -> Result<Option<Entry>, String> {
     let px = |v: u32| ((v as f64 * scale).round() as u32).max(1);
-    let (anno, label) = match item {
+    let label = match item {
         Item::Rects {
             rects,
             color,
             label,
         } => {
             let style = color_of(*color).filled();
-            let a = chart
+            chart
                 .draw_series(
                     rects
                         .iter()
                         .map(|r| Rectangle::new([(r[0], r[1]), (r[2], r[3])], style)),
                 )
                 .map_err(|e| e.to_string())?;
-            (Some(a), label.as_ref().map(|l| (l, style)))
+            label.as_ref().map(|l| (l.clone(), color_of(*color)))
         }
         Item::Line {
             points,
@@ -179,10 +185,10 @@ fn draw_item<DB: DrawingBackend>(
         } => {
             let style = color_of(*color).stroke_width(px(*width));
             let segments = clip_polyline(points, bounds);
-            let a = chart
+            chart
                 .draw_series(segments.into_iter().map(|s| PathElement::new(s, style)))
                 .map_err(|e| e.to_string())?;
-            (Some(a), label.as_ref().map(|l| (l, style)))
+            label.as_ref().map(|l| (l.clone(), color_of(*color)))
         }
         Item::Markers {
             points,
@@ -193,10 +199,10 @@ fn draw_item<DB: DrawingBackend>(
             let style = color_of(*color).filled();
             let r = px(*size) as i32;
             let inside = points.iter().copied().filter(|&q| contains(bounds, q));
-            let a = chart
+            chart
                 .draw_series(inside.map(|q| Circle::new(q, r, style)))
                 .map_err(|e| e.to_string())?;
-            (Some(a), label.as_ref().map(|l| (l, style)))
+            label.as_ref().map(|l| (l.clone(), color_of(*color)))
         }
         Item::Text { at, text, color } => {
             if contains(bounds, *at) {
@@ -207,22 +213,64 @@ fn draw_item<DB: DrawingBackend>(
                     .draw_series(std::iter::once(Text::new(text.clone(), *at, font)))
                     .map_err(|e| e.to_string())?;
             }
-            (None, None)
+            None
         }
     };
-    match (anno, label) {
-        (Some(a), Some((text, style))) => {
-            let swatch = (8.0 * scale) as i32;
-            a.label(text.as_str()).legend(move |(x, y)| {
-                Rectangle::new(
-                    [(x, y - swatch / 2), (x + 2 * swatch, y + swatch / 2)],
-                    style.filled(),
-                )
-            });
-            Ok(true)
-        }
-        _ => Ok(false),
+    Ok(label)
+}
+
+/// The legend in the upper left corner of the plotting area: a swatch and
+/// a line of text per entry on a translucent box. Drawn here rather than
+/// by plotters' series labels, whose text measurement in a browser forces
+/// a page layout per line; the backend's `estimate_text_size` is used.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[Entry],
+    scale: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    if entries.is_empty() {
+        return Ok(());
     }
+    let s = |v: f64| (v * scale).round() as i32;
+    let font = TextStyle::from(("sans-serif", 11.0 * scale).into_font());
+    let mut widest = 0;
+    let mut line = 0;
+    for (text, _) in entries {
+        let (w, h) = area.estimate_text_size(text, &font)?;
+        widest = widest.max(w as i32);
+        line = line.max(h as i32);
+    }
+    let (pad, swatch) = (s(5.0), s(16.0));
+    let line = line.max(s(12.0)) + s(2.0);
+    let (x0, y0) = (s(6.0), s(6.0));
+    let x1 = x0 + 2 * pad + swatch + s(6.0) + widest;
+    let y1 = y0 + 2 * pad + line * entries.len() as i32;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x1, y1)],
+        WHITE.mix(0.85).filled(),
+    ))?;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x1, y1)],
+        RGBColor(180, 180, 180),
+    ))?;
+    for (k, (text, color)) in entries.iter().enumerate() {
+        let y = y0 + pad + k as i32 * line;
+        let middle = y + line / 2;
+        area.draw(&Rectangle::new(
+            [
+                (x0 + pad, middle - s(4.0)),
+                (x0 + pad + swatch, middle + s(4.0)),
+            ],
+            color.filled(),
+        ))?;
+        let style = font.clone().pos(Pos::new(HPos::Left, VPos::Center));
+        area.draw(&Text::new(
+            text.clone(),
+            (x0 + pad + swatch + s(6.0), middle),
+            style,
+        ))?;
+    }
+    Ok(())
 }
 
 fn color_of(c: Rgba) -> RGBAColor {
@@ -245,23 +293,41 @@ fn equalise(x: &Axis, y: &Axis, w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
     )
 }
 
-fn tick_formatter(log10: bool) -> impl Fn(&f64) -> String {
+/// Tick labels: powers of ten on a log axis; otherwise as many decimals as
+/// the axis span needs (three significant figures of it), or an exponent
+/// for spans below 1e-3 and values above 1e5.
+fn tick_formatter(axis: &Axis) -> impl Fn(&f64) -> String {
+    let log10 = axis.log10;
+    let span = (axis.max - axis.min).abs();
+    let big = axis.max.abs().max(axis.min.abs());
+    let scientific = span > 0.0 && (span < 1e-3 || big >= 1e5);
+    let decimals = if span > 0.0 {
+        (2.0 - libm::floor(libm::log10(span))).clamp(0.0, 8.0) as usize
+    } else {
+        3
+    };
     move |v: &f64| {
         if log10 {
             let k = v.round();
-            if (v - k).abs() < 1e-9 {
+            return if (v - k).abs() < 1e-9 {
                 format!("1e{k}")
             } else {
                 String::new()
-            }
+            };
+        }
+        if scientific {
+            return format!("{v:.2e}");
+        }
+        let s = format!("{v:.decimals$}");
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.')
         } else {
-            let s = format!("{v:.3}");
-            let s = s.trim_end_matches('0').trim_end_matches('.');
-            if s == "-0" {
-                "0".into()
-            } else {
-                s.into()
-            }
+            &s
+        };
+        if s == "-0" {
+            "0".into()
+        } else {
+            s.into()
         }
     }
 }

@@ -92,6 +92,8 @@ pub struct SceneSpec {
     /// The gallery thumbnail: steps to advance from the defaults, and the
     /// panel to show (one that needs no background sweep).
     pub thumbnail: (u64, usize),
+    /// Steps per animation frame unless the URL says otherwise.
+    pub speed: u64,
 }
 
 /// Every scene, in gallery order.

@@ -1,11 +1,11 @@
 //! The gallery: a card per scene with its lesson and a live thumbnail (the
 //! scene's default figure, drawn by the same code as the scene page).
 
+use super::canvas::{MeasuredCanvas, TextSizes};
 use super::dom::{append, attr, el, typed};
 use crate::render::chart;
 use crate::scenes::{registry, Params, Run};
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use web_sys::{Element, HtmlCanvasElement};
 
 pub fn mount(root: &Element, message: Option<String>) {
@@ -24,6 +24,7 @@ pub fn mount(root: &Element, message: Option<String>) {
         append(&page, &n);
     }
     let cards = el("div", "cards", "");
+    let sizes = TextSizes::default();
     for spec in registry() {
         let card = el("a", "card", "");
         attr(&card, "href", &format!("?scene={}", spec.name));
@@ -40,7 +41,7 @@ pub fn mount(root: &Element, message: Option<String>) {
         let mut run = Run::new(spec, Params::defaults(spec.params));
         let (steps, panel) = spec.thumbnail;
         run.advance(steps);
-        if let Some(backend) = CanvasBackend::with_canvas_object(thumb) {
+        if let Some(backend) = MeasuredCanvas::new(&thumb, &sizes) {
             let area = backend.into_drawing_area();
             let _ = chart::draw(&area, &run.figure().thumbnail(panel), 1.2);
             let _ = area.present();

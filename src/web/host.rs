@@ -1,13 +1,13 @@
 //! The scene host: one scene on a page, its controls, the animation loop,
 //! the URL state, Share/Embed, and the PNG/CSV exports.
 
+use super::canvas::{MeasuredCanvas, TextSizes};
 use super::controls::{self, Control};
 use super::dom::{append, attr, document, download, el, on, show, typed, window};
 use crate::render::chart::{self, PanelLayout};
 use crate::scenes::run::series_csv;
 use crate::scenes::{query, Params, Run, SceneSpec};
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
@@ -27,6 +27,12 @@ pub struct Host {
     speed: u64,
     canvas: HtmlCanvasElement,
     layouts: Vec<PanelLayout>,
+    /// Text sizes measured so far (labels repeat from frame to frame).
+    text_sizes: TextSizes,
+    /// The readout rows shown: observable name, its output element, its text.
+    readout_cells: RefCell<Vec<(String, web_sys::Element, String)>>,
+    /// Running means of the milliseconds a frame spends stepping and drawing.
+    costs: (f64, f64),
     controls: Vec<(&'static str, Control)>,
     readouts: Element,
     status: Element,
@@ -61,8 +67,8 @@ pub fn mount(
             .into_iter()
             .map(|e| format!("ignored: {}", e.message)),
     );
-    let steps = host_number(pairs, "steps", 0, MAX_REPLAY, &mut messages);
-    let speed = host_number(pairs, "speed", 1, MAX_SPEED, &mut messages);
+    let steps = host_number(pairs, "steps", (0, 0, MAX_REPLAY), &mut messages);
+    let speed = host_number(pairs, "speed", (spec.speed, 1, MAX_SPEED), &mut messages);
 
     let page = el("div", if embed { "scene embed" } else { "scene" }, "");
     if !embed {
@@ -156,6 +162,9 @@ pub fn mount(
         speed,
         canvas,
         layouts: Vec::new(),
+        text_sizes: TextSizes::default(),
+        readout_cells: RefCell::new(Vec::new()),
+        costs: (0.0, 0.0),
         controls: Vec::new(),
         readouts,
         status,
@@ -221,12 +230,11 @@ fn labelled_output(parent: &Element, id: &str, text: &str) -> HtmlInputElement {
 fn host_number(
     pairs: &[(String, String)],
     key: &str,
-    lo: u64,
-    hi: u64,
+    (default, lo, hi): (u64, u64, u64),
     messages: &mut Vec<String>,
 ) -> u64 {
     let Some((_, raw)) = pairs.iter().rev().find(|(k, _)| k == key) else {
-        return lo;
+        return default;
     };
     match raw.trim().parse::<f64>() {
         Ok(x) if x.is_finite() => {
@@ -363,8 +371,12 @@ impl Host {
 
     /// One animation frame: advance if playing, draw if anything changed.
     fn frame(&mut self) {
+        let perf = window().performance();
+        let now = || perf.as_ref().map_or(0.0, |p| p.now());
         if self.playing {
+            let begin = now();
             self.run.advance(self.speed);
+            self.costs.0 = 0.9 * self.costs.0 + 0.1 * (now() - begin);
             self.dirty = true;
             if self.run.divergence_message().is_some() {
                 self.playing = false;
@@ -375,7 +387,20 @@ impl Host {
         self.background_work();
         if self.dirty {
             self.dirty = false;
+            let begin = now();
             self.render();
+            self.costs.1 = 0.9 * self.costs.1 + 0.1 * (now() - begin);
+            // What a frame costs, for scripts/bench-frames.mjs.
+            attr(
+                &self.canvas,
+                "data-step-ms",
+                &format!("{:.2}", self.costs.0),
+            );
+            attr(
+                &self.canvas,
+                "data-render-ms",
+                &format!("{:.2}", self.costs.1),
+            );
         }
     }
 
@@ -421,7 +446,7 @@ impl Host {
             let _ = style.set_property("width", &format!("{css_w}px"));
             let _ = style.set_property("height", &format!("{css_h}px"));
         }
-        if let Some(backend) = CanvasBackend::with_canvas_object(self.canvas.clone()) {
+        if let Some(backend) = MeasuredCanvas::new(&self.canvas, &self.text_sizes) {
             let root = backend.into_drawing_area();
             match chart::draw(&root, &self.run.figure(), dpr) {
                 Ok(layouts) => self.layouts = layouts,
@@ -440,21 +465,46 @@ impl Host {
         attr(&self.canvas, "data-steps", &self.run.steps().to_string());
     }
 
+    /// The step count and the observables. The rows are built once and
+    /// then only their changed texts are set, so a frame does not rebuild
+    /// (and re-lay out) the readout panel.
     fn render_readouts(&self) {
-        self.readouts.set_inner_html("");
-        let steps = el("div", "readout", "");
-        append(&steps, &el("span", "name", "step"));
-        let out = el("output", "", &self.run.steps().to_string());
-        attr(&out, "id", "obs-steps");
-        append(&steps, &out);
-        append(&self.readouts, &steps);
-        for o in self.run.observables() {
-            let row = el("div", "readout", "");
-            append(&row, &el("span", "name", &o.label));
-            let out = el("output", "", &format_readout(o.value));
-            attr(&out, "id", &format!("obs-{}", o.name));
-            append(&row, &out);
-            append(&self.readouts, &row);
+        let mut values = vec![(
+            "steps".to_string(),
+            "step".to_string(),
+            self.run.steps().to_string(),
+        )];
+        values.extend(
+            self.run
+                .observables()
+                .into_iter()
+                .map(|o| (o.name, o.label, format_readout(o.value))),
+        );
+        let mut shown = self.readout_cells.borrow_mut();
+        let same_rows = shown.len() == values.len()
+            && shown
+                .iter()
+                .zip(&values)
+                .all(|((name, _, _), v)| *name == v.0);
+        if !same_rows {
+            self.readouts.set_inner_html("");
+            shown.clear();
+            for (name, label, text) in values {
+                let row = el("div", "readout", "");
+                append(&row, &el("span", "name", &label));
+                let out = el("output", "", &text);
+                attr(&out, "id", &format!("obs-{name}"));
+                append(&row, &out);
+                append(&self.readouts, &row);
+                shown.push((name, out, text));
+            }
+            return;
+        }
+        for ((_, out, last), (_, _, text)) in shown.iter_mut().zip(values) {
+            if *last != text {
+                out.set_text_content(Some(&text));
+                *last = text;
+            }
         }
     }
 
@@ -541,7 +591,7 @@ fn wire_toolbar(host: &Shared, [play, step, reset, share, embed, png, csv]: [&El
         let mut h = h.borrow_mut();
         let mut messages = Vec::new();
         let pairs = [("speed".to_string(), input.value())];
-        h.speed = host_number(&pairs, "speed", 1, MAX_SPEED, &mut messages);
+        h.speed = host_number(&pairs, "speed", (h.spec.speed, 1, MAX_SPEED), &mut messages);
         input.set_value(&h.speed.to_string());
         h.show_messages(&messages);
         h.update_url();

@@ -93,6 +93,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.2-4, 6.1, 7.1-7.2",
     params: &PARAMS,
     thumbnail: (600, 0),
+    speed: 1,
     build: |p| Box::new(Integrators::new(p)),
 };
 

@@ -105,7 +105,15 @@ fn separation(s: &Lyapunov) -> Panel {
     };
     let n = tw.reference.atoms();
     let t_end = tw.history.last().map_or(0.0, |h| h.0).max(1.0);
-    let line: Vec<(f64, f64)> = tw.history.iter().map(|&(t, d)| (t, log10(d))).collect();
+    // At most about a thousand points: more than the pixels across.
+    let stride = (tw.history.len() / 1000).max(1);
+    let line: Vec<(f64, f64)> = tw
+        .history
+        .iter()
+        .step_by(stride)
+        .chain(tw.history.last())
+        .map(|&(t, d)| (t, log10(d)))
+        .collect();
     let saturation = log10(exponent::saturation(n, s.edge()));
     let lowest = line
         .iter()

@@ -101,11 +101,13 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),
+    speed: 8,
     build: |p| Box::new(Lyapunov::new(p)),
 };
 
-/// Steps between two energy readings of each copy.
-const ENERGY_EVERY: u64 = 10;
+/// Steps between two energy readings of each copy (a reading is an extra
+/// force evaluation with the energy sum, so not every step).
+const ENERGY_EVERY: u64 = 50;
 
 pub struct Lyapunov {
     twins: Option<Twins>,

@@ -51,6 +51,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.6.2, 7",
     params: &PARAMS,
     thumbnail: (20, 0),
+    speed: 1,
     build: |p| Box::new(Md::new(p)),
 };
 

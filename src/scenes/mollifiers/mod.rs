@@ -39,6 +39,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.2 sec.2.1-2.3",
     params: &PARAMS,
     thumbnail: (0, 0),
+    speed: 1,
     build: |p| Box::new(Mollifiers::new(p)),
 };
 

@@ -58,6 +58,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.6.2",
     params: &PARAMS,
     thumbnail: (20, 0),
+    speed: 1,
     build: |p| Box::new(Neighbours::new(p)),
 };
 

@@ -54,6 +54,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.2 sec.2.3",
     params: &PARAMS,
     thumbnail: (40, 0),
+    speed: 1,
     build: |p| Box::new(Remeshing::new(p)),
 };
 

@@ -56,6 +56,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.4.2-4.3",
     params: &PARAMS,
     thumbnail: (0, 2),
+    speed: 1,
     build: |p| Box::new(Roundoff::new(p)),
 };
 

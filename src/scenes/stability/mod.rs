@@ -53,6 +53,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     notes: "ch.1 sec.5",
     params: &PARAMS,
     thumbnail: (0, 0),
+    speed: 1,
     build: |p| Box::new(Stability::new(p)),
 };
 

@@ -1,0 +1,188 @@
+//! The canvas backend with text measured by the canvas itself.
+//!
+//! plotters measures text in the browser by adding a span to the page and
+//! reading its size, a forced layout per label (12% of a frame of the
+//! lyapunov scene in Chromium's profiler). This wrapper answers the
+//! backend's size queries with `measureText` and a cache that lives as long
+//! as the page, and draws through `plotters_canvas`, except that runs of
+//! filled circles of one colour and radius (a scene's atoms) are batched
+//! into one path and one fill instead of one fill per circle.
+
+use plotters_backend::{
+    BackendColor, BackendCoord, BackendStyle, BackendTextStyle, DrawingBackend, DrawingErrorKind,
+};
+use plotters_canvas::CanvasBackend;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// Text sizes by (CSS font, text).
+pub type TextSizes = RefCell<HashMap<(String, String), (u32, u32)>>;
+
+pub struct MeasuredCanvas<'a> {
+    inner: CanvasBackend,
+    context: CanvasRenderingContext2d,
+    sizes: &'a TextSizes,
+    /// Filled circles not drawn yet: colour, radius, centres.
+    circles: Option<(BackendColor, u32, Vec<BackendCoord>)>,
+}
+
+/// A line of text is this many font sizes tall (the span plotters measures
+/// has the normal line height).
+const LINE_HEIGHT: f64 = 1.2;
+
+impl<'a> MeasuredCanvas<'a> {
+    pub fn new(canvas: &HtmlCanvasElement, sizes: &'a TextSizes) -> Option<Self> {
+        let context = canvas
+            .get_context("2d")
+            .ok()??
+            .dyn_into::<CanvasRenderingContext2d>()
+            .ok()?;
+        Some(MeasuredCanvas {
+            inner: CanvasBackend::with_canvas_object(canvas.clone())?,
+            context,
+            sizes,
+            circles: None,
+        })
+    }
+
+    /// Draws the batched circles as one path.
+    fn flush(&mut self) {
+        let Some((color, radius, centres)) = self.circles.take() else {
+            return;
+        };
+        let (r, g, b) = color.rgb;
+        self.context
+            .set_fill_style_str(&format!("rgba({r},{g},{b},{})", color.alpha));
+        self.context.begin_path();
+        let r = radius as f64;
+        for (x, y) in centres {
+            let (x, y) = (x as f64, y as f64);
+            self.context.move_to(x + r, y);
+            let _ = self.context.arc(x, y, r, 0.0, std::f64::consts::TAU);
+        }
+        self.context.fill();
+    }
+}
+
+type Drawn = Result<(), DrawingErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>>;
+
+impl DrawingBackend for MeasuredCanvas<'_> {
+    type ErrorType = <CanvasBackend as DrawingBackend>::ErrorType;
+
+    fn get_size(&self) -> (u32, u32) {
+        self.inner.get_size()
+    }
+    fn ensure_prepared(&mut self) -> Drawn {
+        self.inner.ensure_prepared()
+    }
+    fn present(&mut self) -> Drawn {
+        self.flush();
+        self.inner.present()
+    }
+    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Drawn {
+        self.flush();
+        self.inner.draw_pixel(point, color)
+    }
+    fn draw_line<S: BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Drawn {
+        self.flush();
+        self.inner.draw_line(from, to, style)
+    }
+    fn draw_rect<S: BackendStyle>(
+        &mut self,
+        upper_left: BackendCoord,
+        bottom_right: BackendCoord,
+        style: &S,
+        fill: bool,
+    ) -> Drawn {
+        self.flush();
+        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+    }
+    fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Drawn {
+        self.flush();
+        self.inner.draw_path(path, style)
+    }
+    fn draw_circle<S: BackendStyle>(
+        &mut self,
+        center: BackendCoord,
+        radius: u32,
+        style: &S,
+        fill: bool,
+    ) -> Drawn {
+        let color = style.color();
+        if !fill || color.alpha == 0.0 {
+            self.flush();
+            return self.inner.draw_circle(center, radius, style, fill);
+        }
+        match &mut self.circles {
+            Some((c, r, centres))
+                if c.rgb == color.rgb && c.alpha == color.alpha && *r == radius =>
+            {
+                centres.push(center)
+            }
+            _ => {
+                self.flush();
+                self.circles = Some((color, radius, vec![center]));
+            }
+        }
+        Ok(())
+    }
+    fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Drawn {
+        self.flush();
+        self.inner.fill_polygon(vert, style)
+    }
+    fn draw_text<T: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &T,
+        pos: BackendCoord,
+    ) -> Drawn {
+        self.flush();
+        self.inner.draw_text(text, style, pos)
+    }
+    fn blit_bitmap(&mut self, pos: BackendCoord, size: (u32, u32), src: &[u8]) -> Drawn {
+        self.flush();
+        self.inner.blit_bitmap(pos, size, src)
+    }
+
+    fn estimate_text_size<T: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &T,
+    ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
+        // The font string plotters_canvas draws with.
+        let font = format!(
+            "{} {}px {}",
+            style.style().as_str(),
+            style.size(),
+            style.family().as_str()
+        );
+        let key = (font, text.to_string());
+        if let Some(&size) = self.sizes.borrow().get(&key) {
+            return Ok(size);
+        }
+        self.context.set_font(&key.0);
+        let width = self
+            .context
+            .measure_text(text)
+            .map_or(0.0, |m| m.width())
+            .ceil() as u32;
+        let size = (width, (LINE_HEIGHT * style.size()).round() as u32);
+        self.sizes.borrow_mut().insert(key, size);
+        Ok(size)
+    }
+}
