@@ -3,8 +3,8 @@
 //! cells of side >= rc, coordinates sorted into cell lists, the 13 (3-D) or
 //! 4 (2-D) forward neighbour cells with Newton's third law); the linked
 //! lists (sec.6.2.2: HOC and LL tables, 1-based, 0 ends a chain); and a
-//! Verlet list with a skin, built from cells and rebuilt when any atom has
-//! moved half the skin.
+//! Verlet list with a skin (`pair_list`), built from cells and rebuilt when
+//! two atoms together may have moved the skin.
 
 use super::pair_forces::lj_pair_forces;
 use super::pair_list::PairList;
@@ -376,7 +376,7 @@ impl NeighbourSearch for LinkedList {
 }
 
 /// The Verlet list of [`PairList`] with the force loop of
-/// [`lj_pair_forces`] (rebuilt when an atom has moved half the skin).
+/// [`lj_pair_forces`] (rebuilt when two atoms may have closed the skin).
 pub struct VerletList {
     pub list: PairList,
 }

@@ -71,9 +71,15 @@ impl fmt::Display for Value {
     }
 }
 
-/// Shortest text that parses back to the same f64 (Rust's `{}` is round-trip exact).
+/// Shortest text that parses back to the same f64 (Rust's `{}` and `{:e}`
+/// are round-trip exact), with an exponent for very small or large values
+/// so 1e-10 reads as 1e-10 and not as 0.0000000001.
 pub fn format_number(x: f64) -> String {
-    format!("{x}")
+    if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e9) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// Why a raw value was refused.

@@ -79,7 +79,7 @@ static PARAMS: [ParamSpec; 20] = [
     ParamSpec::number("t_max", "horizon wanted t_max", "10", 0.1, 100.0)
         .unit("τ")
         .live()
-        .help("For the notes' rule eps ~ δmax e^{-λ t_max}."),
+        .help("For the notes' rule eps ~ δmax e^(-λ t_max)."),
     ParamSpec::choice("reversal", "reversal experiment", "off", SWITCH)
         .help("Forward T, reverse velocities, back T; runs in the background."),
     ParamSpec::number("reversal_t", "reversal up to T", "4", 0.25, 16.0)
@@ -97,7 +97,7 @@ static PARAMS: [ParamSpec; 20] = [
 pub const SPEC: SceneSpec = SceneSpec {
     name: "lyapunov",
     title: "Lyapunov instability",
-    lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^{2λt}, so every trajectory is predictable only up to a horizon.",
+    lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^(2λt), so every trajectory is predictable only up to a horizon.",
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),
@@ -298,7 +298,7 @@ impl Scene for Lyapunov {
             ),
             Observable::new(
                 "eps_for_t_max",
-                "eps ~ δmax e^{-λ t_max}",
+                "eps ~ δmax e^(-λ t_max)",
                 exponent::tolerable_perturbation(lambda, self.delta_max, self.t_max),
             ),
             Observable::new(

@@ -40,8 +40,9 @@ static PARAMS: [ParamSpec; 10] = [
         .help("How the pairs within rc are found."),
     ParamSpec::number("cell_factor", "cell size / rc", "1", 1.0, 3.0)
         .help("Chaining-mesh cells of side at least this times rc."),
-    ParamSpec::number("skin", "Verlet skin", "0.3", 0.05, 1.0)
-        .help("Verlet list radius rc + skin; rebuilt when an atom moved skin/2."),
+    ParamSpec::number("skin", "Verlet skin", "0.3", 0.05, 1.0).help(
+        "Verlet list radius rc + skin; rebuilt when two atoms together may have moved the skin.",
+    ),
     ParamSpec::number("dt", "time step dt", "0.005", 1e-4, 0.02)
         .log()
         .help("Velocity Verlet step."),
