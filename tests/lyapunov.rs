@@ -112,6 +112,16 @@ fn an_unperturbed_twin_stays_identical_bit_for_bit_over_10000_steps() {
     }
     assert!(tw.identical());
     assert!(tw.history.iter().all(|h| h.1 == 0.0));
+    // The twin never rebuilt its Verlet list after the first: it copied the
+    // reference's each time (and the bits did not notice).
+    let (own, lent) = (tw.twin.list(), tw.reference.list());
+    assert_eq!(
+        own.rebuilds, 1,
+        "adopted {} lent {}",
+        own.adopted, lent.rebuilds
+    );
+    assert!(lent.rebuilds > 100, "{}", lent.rebuilds);
+    assert_eq!(own.adopted, lent.rebuilds - 1);
     // The state was really moving: the atoms diffused from their start.
     let msd = (0..s.x.len())
         .map(|i| (tw.reference.position(i) - s.x[i]).powi(2))

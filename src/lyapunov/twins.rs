@@ -128,7 +128,12 @@ impl Twins {
         self.reference
             .step()
             .map_err(|e| format!("reference: {e}"))?;
-        self.twin.step().map_err(|e| format!("twin: {e}"))?;
+        // The twin borrows the reference's Verlet list when its own is due
+        // and the reference's still covers it (same bits, half the rebuilds
+        // while the two are close).
+        self.twin
+            .step_sharing(Some(self.reference.list()))
+            .map_err(|e| format!("twin: {e}"))?;
         self.steps += 1;
         self.record();
         Ok(())

@@ -53,15 +53,16 @@ pub struct Nve<T: Real> {
 }
 
 /// Forces at x into f (with the energy and virial if `sums`), refusing a
-/// near-collision or a non-finite state.
+/// near-collision or a non-finite state. A due list rebuild copies `donor`
+/// instead if it is valid for x.
 fn evaluate<T: Real>(
     g: &Geometry,
     lj: &LennardJones,
-    list: &mut PairList,
+    (list, donor): (&mut PairList, Option<&PairList>),
     (x, f): (&[T], &mut [T]),
     sums: bool,
 ) -> Result<PairSums, String> {
-    list.update(g, lj.rc, x);
+    list.update_from(g, lj.rc, x, donor);
     let sums = lj_pair_forces(g, lj, list, x, f, sums);
     if let Some((i, j, r2)) = sums
         .closest
@@ -96,7 +97,7 @@ impl<T: Real> Nve<T> {
         let zeros = vec![T::ZERO; x.len()];
         let mut list = PairList::new(skin);
         let mut a = zeros.clone();
-        let last = evaluate(&geometry, &lj, &mut list, (&x, &mut a), true)?;
+        let last = evaluate(&geometry, &lj, (&mut list, None), (&x, &mut a), true)?;
         Ok(Nve {
             geometry,
             lj,
@@ -116,35 +117,41 @@ impl<T: Real> Nve<T> {
         self.x.len() / self.geometry.dim
     }
 
-    /// How often the Verlet list was rebuilt.
-    pub fn rebuilds(&self) -> u64 {
-        self.list.rebuilds
+    /// The Verlet list (to lend to a twin).
+    pub fn list(&self) -> &PairList {
+        &self.list
     }
 
     pub fn step(&mut self) -> Result<(), String> {
+        self.step_sharing(None)
+    }
+
+    /// One step; a list rebuild it needs may copy `donor` (see
+    /// [`PairList::update_from`]). The result is the same bits either way.
+    pub fn step_sharing(&mut self, donor: Option<&PairList>) -> Result<(), String> {
         match self.scheme {
-            Scheme::VelocityVerlet => self.velocity_verlet(),
-            Scheme::PositionVerlet => self.position_verlet(),
-            Scheme::Rk4 => self.rk4(),
+            Scheme::VelocityVerlet => self.velocity_verlet(donor),
+            Scheme::PositionVerlet => self.position_verlet(donor),
+            Scheme::Rk4 => self.rk4(donor),
         }?;
         self.evaluations += self.scheme.evaluations();
         Ok(())
     }
 
-    fn forces_at_x(&mut self, sums: bool) -> Result<(), String> {
+    fn forces_at_x(&mut self, sums: bool, donor: Option<&PairList>) -> Result<(), String> {
         let (g, lj) = (&self.geometry, &self.lj);
-        self.last = evaluate(g, lj, &mut self.list, (&self.x, &mut self.a), sums)?;
+        self.last = evaluate(g, lj, (&mut self.list, donor), (&self.x, &mut self.a), sums)?;
         Ok(())
     }
 
     /// v += dt/2 a; x += dt v; a = a(x); v += dt/2 a (sec.7.1).
-    fn velocity_verlet(&mut self) -> Result<(), String> {
+    fn velocity_verlet(&mut self, donor: Option<&PairList>) -> Result<(), String> {
         let (half, dt) = (T::of(0.5 * self.dt), T::of(self.dt));
         for ((x, v), a) in self.x.iter_mut().zip(&mut self.v).zip(&self.a) {
             *v += half * *a;
             *x += dt * *v;
         }
-        self.forces_at_x(false)?;
+        self.forces_at_x(false, donor)?;
         for (v, a) in self.v.iter_mut().zip(&self.a) {
             *v += half * *a;
         }
@@ -152,12 +159,12 @@ impl<T: Real> Nve<T> {
     }
 
     /// x += dt/2 v; v += dt a(x); x += dt/2 v (sec.7.1).
-    fn position_verlet(&mut self) -> Result<(), String> {
+    fn position_verlet(&mut self, donor: Option<&PairList>) -> Result<(), String> {
         let (half, dt) = (T::of(0.5 * self.dt), T::of(self.dt));
         for (x, v) in self.x.iter_mut().zip(&self.v) {
             *x += half * *v;
         }
-        self.forces_at_x(false)?;
+        self.forces_at_x(false, donor)?;
         for ((x, v), a) in self.x.iter_mut().zip(&mut self.v).zip(&self.a) {
             *v += dt * *a;
             *x += half * *v;
@@ -166,7 +173,7 @@ impl<T: Real> Nve<T> {
     }
 
     /// Classical RK4 on y = (x, v), dy/dt = (v, a(x)): four evaluations.
-    fn rk4(&mut self) -> Result<(), String> {
+    fn rk4(&mut self, donor: Option<&PairList>) -> Result<(), String> {
         let dt = self.dt;
         let [arg_x, arg_v, sum_x, sum_v] = &mut self.stage;
         arg_x.copy_from_slice(&self.x);
@@ -175,7 +182,7 @@ impl<T: Real> Nve<T> {
         sum_v.fill(T::ZERO);
         for (w, next) in [(1.0, 0.5), (2.0, 0.5), (2.0, 1.0), (1.0, 0.0)] {
             let (g, lj) = (&self.geometry, &self.lj);
-            self.last = evaluate(g, lj, &mut self.list, (arg_x, &mut self.a), false)?;
+            self.last = evaluate(g, lj, (&mut self.list, donor), (arg_x, &mut self.a), false)?;
             let (w, h) = (T::of(w), T::of(next * dt));
             for i in 0..self.x.len() {
                 let (kx, kv) = (arg_v[i], self.a[i]);
@@ -207,7 +214,7 @@ impl<T: Real> Nve<T> {
     /// counted as a step's work (for velocity Verlet it recomputes the
     /// stored a at the same x, bit for bit).
     pub fn potential_energy(&mut self) -> Result<f64, String> {
-        self.forces_at_x(true)?;
+        self.forces_at_x(true, None)?;
         Ok(self.last.energy)
     }
 
@@ -226,6 +233,9 @@ impl<T: Real> Nve<T> {
 /// f64 and a twin in f32 can run side by side.
 pub trait Trajectory {
     fn step(&mut self) -> Result<(), String>;
+    /// A step that may copy `donor`'s Verlet list instead of rebuilding.
+    fn step_sharing(&mut self, donor: Option<&PairList>) -> Result<(), String>;
+    fn list(&self) -> &PairList;
     fn atoms(&self) -> usize;
     /// Position component i (atom i / dim, axis i % dim) in f64.
     fn position(&self, i: usize) -> f64;
@@ -247,6 +257,12 @@ pub trait Trajectory {
 impl<T: Real> Trajectory for Nve<T> {
     fn step(&mut self) -> Result<(), String> {
         Nve::step(self)
+    }
+    fn step_sharing(&mut self, donor: Option<&PairList>) -> Result<(), String> {
+        Nve::step_sharing(self, donor)
+    }
+    fn list(&self) -> &PairList {
+        Nve::list(self)
     }
     fn atoms(&self) -> usize {
         Nve::atoms(self)

@@ -24,6 +24,8 @@ pub struct PairList {
     /// Positions at the last build.
     reference: Vec<f64>,
     pub rebuilds: u64,
+    /// Lists copied from a donor instead of rebuilt.
+    pub adopted: u64,
 }
 
 impl PairList {
@@ -54,8 +56,29 @@ impl PairList {
 
     /// Rebuilds the list if needed; true if it did.
     pub fn update<T: Real>(&mut self, g: &Geometry, rc: f64, x: &[T]) -> bool {
+        self.update_from(g, rc, x, None)
+    }
+
+    /// The same, but when a rebuild is due and `donor` (another run's list,
+    /// built from nearby positions) is valid for x, it is copied instead of
+    /// rebuilt: a canonical list is the same whichever positions it came
+    /// from, as long as it holds every pair within rc, so the forces keep
+    /// their bits. Lyapunov twins share one list this way.
+    pub fn update_from<T: Real>(
+        &mut self,
+        g: &Geometry,
+        rc: f64,
+        x: &[T],
+        donor: Option<&PairList>,
+    ) -> bool {
         if !self.needs_rebuild(g, x) {
             return false;
+        }
+        if let Some(d) = donor.filter(|d| d.skin == self.skin && !d.needs_rebuild(g, x)) {
+            let counts = (self.rebuilds, self.adopted + 1);
+            self.clone_from(d);
+            (self.rebuilds, self.adopted) = counts;
+            return true;
         }
         let wide: Vec<f64> = x.iter().map(|v| v.wide()).collect();
         self.rebuild(g, rc + self.skin, &wide);
