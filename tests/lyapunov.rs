@@ -8,17 +8,12 @@ use particle_lab::lyapunov::liquid::{prepare, Liquid};
 use particle_lab::lyapunov::reversal::Reversal;
 use particle_lab::lyapunov::twins::{Precision, Twins};
 use particle_lab::md::nve::Scheme;
-use particle_lab::md::{Cutoff, LennardJones, System};
+use particle_lab::md::System;
 
 fn liquid(dt: f64) -> (Liquid, System) {
     let l = Liquid {
-        atoms: 1000,
-        density: 0.8442,
-        temperature: 0.72,
-        lj: LennardJones::new(2.5, Cutoff::Shifted),
-        seed: 1,
-        equilibrate: 2.0,
         dt,
+        ..Liquid::example_1_5()
     };
     let s = prepare(&l).expect("the lattice melts");
     (l, s)

@@ -6,7 +6,6 @@ use super::{time_per_run, Table};
 use crate::lyapunov::liquid::{prepare, Liquid};
 use crate::lyapunov::twins::{Precision, Twins};
 use crate::md::nve::Scheme;
-use crate::md::{Cutoff, LennardJones};
 
 const BATCH_MS: f64 = 40.0;
 const BATCHES: u32 = 5;
@@ -14,15 +13,7 @@ const BATCHES: u32 = 5;
 const FRAME_MS: f64 = 1000.0 / 60.0;
 
 pub fn lyapunov(clock: &dyn Fn() -> f64) -> Table {
-    let l = Liquid {
-        atoms: 1000,
-        density: 0.8442,
-        temperature: 0.72,
-        lj: LennardJones::new(2.5, Cutoff::Shifted),
-        seed: 1,
-        equilibrate: 2.0,
-        dt: 0.005,
-    };
+    let l = Liquid::example_1_5();
     let s = prepare(&l).expect("the default liquid melts");
     let cases = [
         (

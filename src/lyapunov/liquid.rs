@@ -5,7 +5,7 @@
 
 use crate::md::lattice::{simple_cubic, thermalise};
 use crate::md::nve::{Nve, Scheme};
-use crate::md::{LennardJones, System};
+use crate::md::{Cutoff, LennardJones, System};
 
 /// Everything that fixes the initial liquid.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,6 +18,23 @@ pub struct Liquid {
     /// Time of the melting run before the measurement starts.
     pub equilibrate: f64,
     pub dt: f64,
+}
+
+impl Liquid {
+    /// Example 1.5 in the state the scene starts from: 10^3 atoms near the
+    /// triple point (rho 0.8442, T 0.72), rc = 2.5 energy-shifted, melted
+    /// for 2 time units, dt = 0.005.
+    pub fn example_1_5() -> Self {
+        Liquid {
+            atoms: 1000,
+            density: 0.8442,
+            temperature: 0.72,
+            lj: LennardJones::new(2.5, Cutoff::Shifted),
+            seed: 1,
+            equilibrate: 2.0,
+            dt: 0.005,
+        }
+    }
 }
 
 /// Verlet list skin of every run here (LAMMPS's in.lj value).
