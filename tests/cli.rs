@@ -521,4 +521,13 @@ fn a_live_parameter_keeps_the_run_and_any_other_restarts_it() {
     other.set_raw("dt", "0.004").unwrap();
     assert!(!run.reconfigure(other));
     assert_eq!(run.steps(), 0);
+    // Picking another atom in the neighbours gas keeps the gas moving.
+    let spec = find("neighbours").unwrap();
+    let p = Params::defaults(spec.params);
+    let mut run = Run::new(spec, p.clone());
+    run.advance(10);
+    let mut picked = p;
+    picked.set_raw("atom", "17").unwrap();
+    assert!(run.reconfigure(picked));
+    assert_eq!(run.steps(), 10);
 }

@@ -47,7 +47,8 @@ static PARAMS: [ParamSpec; 10] = [
         .log()
         .help("Velocity Verlet step."),
     ParamSpec::integer("atom", "picked atom", "0", 0.0, 19999.0)
-        .help("The atom whose cells and candidates are shown (click one)."),
+        .live()
+        .help("The atom whose cells and candidates are shown (click one; the run goes on)."),
     ParamSpec::integer("seed", "seed", "1", 0.0, 1e9)
         .help("Seed of the initial velocities: the same seed, the same run."),
 ];
@@ -206,6 +207,12 @@ impl Scene for Neighbours {
 
     fn figure(&self) -> Figure {
         figure::build(self)
+    }
+
+    /// Another picked atom is a view of the same gas: no restart.
+    fn retune(&mut self, p: &Params) -> bool {
+        self.atom = (p.number("atom") as usize).min(self.system.atoms() - 1);
+        true
     }
 
     /// A click in the gas picks the nearest atom.
