@@ -4,6 +4,7 @@
 use super::canvas::{MeasuredCanvas, TextSizes};
 use super::controls::{self, Control};
 use super::dom::{append, attr, document, download, el, on, show, typed, window};
+use super::messages;
 use crate::render::chart::{self, PanelLayout};
 use crate::scenes::run::series_csv;
 use crate::scenes::{query, Params, Run, SceneSpec};
@@ -19,6 +20,8 @@ const MAX_REPLAY: u64 = 1_000_000;
 const MAX_SPEED: u64 = 1000;
 /// Milliseconds of background work per animation frame.
 const SLICE_MS: f64 = 12.0;
+/// At most one state message to an embedding page per this many ms.
+const POST_EVERY_MS: f64 = 250.0;
 
 pub struct Host {
     spec: &'static SceneSpec,
@@ -33,6 +36,9 @@ pub struct Host {
     readout_cells: RefCell<Vec<(String, web_sys::Element, String)>>,
     /// Running means of the milliseconds a frame spends stepping and drawing.
     costs: (f64, f64),
+    /// Inside a frame: the state is posted to the embedding page.
+    framed: bool,
+    last_post: f64,
     controls: Vec<(&'static str, Control)>,
     readouts: Element,
     status: Element,
@@ -165,6 +171,8 @@ pub fn mount(
         text_sizes: TextSizes::default(),
         readout_cells: RefCell::new(Vec::new()),
         costs: (0.0, 0.0),
+        framed: messages::framed(),
+        last_post: f64::NEG_INFINITY,
         controls: Vec::new(),
         readouts,
         status,
@@ -196,6 +204,7 @@ pub fn mount(
     );
     wire_pointer(&host);
     wire_keys(&host);
+    messages::listen(&host);
     {
         let h = host.borrow();
         h.show_messages(&messages);
@@ -256,7 +265,7 @@ fn host_number(
 impl Host {
     /// Applies raw parameter values (the scene starts over unless only live
     /// ones changed) and shows what was clamped or refused.
-    fn set_params(&mut self, changes: &[(&str, String)]) {
+    fn set_params(&mut self, changes: &[(&str, String)]) -> Vec<String> {
         let mut params = self.run.params.clone();
         let parsed = params.apply(changes.iter().map(|(k, v)| (*k, v.as_str())));
         let mut messages = parsed.notes;
@@ -271,11 +280,73 @@ impl Host {
         self.sync_controls();
         self.update_url();
         self.dirty = true;
+        messages
+    }
+
+    /// A command from the embedding page (see `messages`).
+    pub(super) fn obey(&mut self, command: messages::Command) {
+        match command {
+            messages::Command::Set(pairs) => {
+                let changes: Vec<(&str, String)> =
+                    pairs.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
+                let notes = self.set_params(&changes);
+                if !notes.is_empty() {
+                    messages::post(&serde_json::json!({
+                        "source": "particle-lab", "type": "notes", "notes": notes
+                    }));
+                }
+            }
+            messages::Command::Play(on) => {
+                self.playing = on && self.run.divergence_message().is_none();
+                self.update_play();
+            }
+            messages::Command::Reset => self.reset(),
+            messages::Command::Step(n) => {
+                self.run.advance(n);
+                self.update_url();
+            }
+        }
+        self.dirty = true;
+        self.last_post = f64::NEG_INFINITY;
+    }
+
+    /// The state message for the embedding page.
+    fn post_state(&mut self, now: f64) {
+        if !self.framed || (self.playing && now - self.last_post < POST_EVERY_MS) {
+            return;
+        }
+        self.last_post = now;
+        let number =
+            |x: f64| serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, Into::into);
+        let observables: serde_json::Map<String, serde_json::Value> = self
+            .run
+            .observables()
+            .into_iter()
+            .map(|o| (o.name, number(o.value)))
+            .collect();
+        let params: serde_json::Map<String, serde_json::Value> = self
+            .run
+            .params
+            .iter()
+            .map(|(k, v)| (k.to_string(), serde_json::to_value(v).unwrap_or_default()))
+            .collect();
+        let diverged = self.run.divergence_message();
+        messages::post(&serde_json::json!({
+            "source": "particle-lab",
+            "type": "state",
+            "scene": self.spec.name,
+            "steps": self.run.steps(),
+            "playing": self.playing,
+            "status": if diverged.is_some() { "diverged" } else { "ok" },
+            "diverged": diverged,
+            "params": params,
+            "observables": observables,
+        }));
     }
 
     /// Sets one parameter from raw text, as a control would.
     pub fn set_param(&mut self, name: &str, raw: &str) {
-        self.set_params(&[(name, raw.to_string())]);
+        let _ = self.set_params(&[(name, raw.to_string())]);
     }
 
     /// Draws now instead of at the next animation frame.
@@ -401,6 +472,7 @@ impl Host {
                 "data-render-ms",
                 &format!("{:.2}", self.costs.1),
             );
+            self.post_state(now());
         }
     }
 
@@ -621,7 +693,7 @@ fn wire_pointer(host: &Shared) {
                 let changes = h.run.drag(panel, x, y);
                 if !changes.is_empty() {
                     e.prevent_default();
-                    h.set_params(&changes);
+                    let _ = h.set_params(&changes);
                 }
             }
         }

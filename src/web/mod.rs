@@ -7,6 +7,7 @@ mod controls;
 pub mod dom;
 mod gallery;
 pub mod host;
+mod messages;
 mod panic;
 
 use crate::scenes::{find, names, query};
