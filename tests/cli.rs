@@ -531,3 +531,36 @@ fn a_live_parameter_keeps_the_run_and_any_other_restarts_it() {
     assert!(run.reconfigure(picked));
     assert_eq!(run.steps(), 10);
 }
+
+#[test]
+fn remeshing_beale_view_shows_the_iteration_slow_and_rough_where_remeshing_is_not() {
+    let run = |overlap: &str| {
+        json(&[
+            "run", "remeshing", "--set", "view=beale", "--set", &format!("overlap={overlap}"),
+        ])
+    };
+    let observable = |v: &Value, name: &str| v["observables"][name].as_f64().unwrap();
+    let total_variation = |v: &Value, column: usize| -> f64 {
+        let rows = v["series"]["strengths"]["rows"].as_array().unwrap();
+        rows.windows(2)
+            .map(|w| (w[1][column].as_f64().unwrap() - w[0][column].as_f64().unwrap()).abs())
+            .sum()
+    };
+    let (tight, wide) = (run("0.8"), run("1.5"));
+    // Remeshing keeps the mass but for the tails off the bounded mesh (measured 8.6e-10).
+    for v in [&tight, &wide] {
+        assert!(observable(v, "remesh_mass_change") < 1e-8);
+    }
+    // Little overlap: Beale converges to its tolerance, but changes sum Gamma
+    // by orders of magnitude more than remeshing (measured 5.8e-6).
+    assert!(observable(&tight, "beale_residual") < 1e-11);
+    assert!(observable(&tight, "beale_mass_change") > 100.0 * observable(&tight, "remesh_mass_change"));
+    // eps = 1.5 h: 500 iterations leave a residual of 2.7e-4, decreasing all along.
+    assert_eq!(observable(&wide, "beale_iterations"), 500.0);
+    assert!(observable(&wide, "beale_residual") > 1e-5);
+    let history = wide["series"]["beale_residual"]["rows"].as_array().unwrap();
+    let first = history[0][1].as_f64().unwrap();
+    assert!(observable(&wide, "beale_residual") < 0.1 * first);
+    // And its strengths oscillate where the remeshed ones follow u (measured 8.5 against 4.4).
+    assert!(total_variation(&wide, 1) > 1.5 * total_variation(&wide, 2));
+}

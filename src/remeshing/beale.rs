@@ -12,6 +12,8 @@ pub struct BealeResult {
     pub iterations: u32,
     /// max_p |u~(x_p) - u(x_p)| at the end.
     pub residual: f64,
+    /// The residual before each iteration and at the end.
+    pub history: Vec<f64>,
 }
 
 /// One-dimensional Beale iteration from old particles (x, Gamma) to new
@@ -31,6 +33,7 @@ pub fn beale_1d(
     let mut strengths: Vec<f64> = target.iter().map(|u| u * volume).collect();
     let mut residual = f64::INFINITY;
     let mut iterations = 0;
+    let mut history = Vec::new();
     while iterations < max_iterations {
         let current: Vec<f64> = new_x
             .iter()
@@ -47,6 +50,7 @@ pub fn beale_1d(
             .zip(&current)
             .map(|(t, c)| (t - c).abs())
             .fold(0.0, f64::max);
+        history.push(residual);
         if residual <= tolerance {
             break;
         }
@@ -59,5 +63,6 @@ pub fn beale_1d(
         strengths,
         iterations,
         residual,
+        history,
     }
 }

@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 12] = [
+pub const CASES: [Case; 13] = [
     (
         "stability",
         &[
@@ -78,6 +78,15 @@ pub const CASES: [Case; 12] = [
             ("remesh_every", "3"),
         ],
         30,
+    ),
+    (
+        "remeshing",
+        &[
+            ("view", "beale"),
+            ("overlap", "1.5"),
+            ("beale_iterations", "100"),
+        ],
+        0,
     ),
     (
         "neighbours",

@@ -41,3 +41,18 @@ test('remeshing: remesh interval 0 against 1 changes the error readout', async (
   await expect(page.locator('#obs-remeshes')).toHaveText('60');
   expect(errors).toEqual([]);
 });
+
+test("remeshing: Beale's view reports its iterations and reacts to the overlap", async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./?scene=remeshing&view=beale&overlap=0.8');
+  await sceneReady(page);
+  await expect(page.locator('#obs-beale_iterations')).toBeVisible();
+  const tight = Number(await page.locator('#obs-beale_iterations').innerText());
+  expect(tight).toBeLessThan(500);
+  const before = await canvasPixels(page);
+  await page.locator('#param-overlap').fill('1.5');
+  await page.locator('#param-overlap').press('Enter');
+  await expect(page.locator('#obs-beale_iterations')).toHaveText('500');
+  await expect.poll(() => canvasPixels(page)).not.toBe(before);
+  expect(errors).toEqual([]);
+});

@@ -2,6 +2,7 @@
 //! sec.2.3, eqs. 49-54), and a particle set distorted by a flow, remeshed
 //! every k steps (or never) with the chosen kernel.
 
+mod beale_view;
 mod figure;
 mod flows;
 
@@ -14,6 +15,7 @@ use flows::{blob, Flow};
 const VIEWS: &[(&str, &str)] = &[
     ("flow", "a distorted particle set"),
     ("kernels", "kernels and their moments"),
+    ("beale", "Beale's method against remeshing (1-D)"),
 ];
 const KERNELS: &[(&str, &str)] = &[
     ("ngp", "NGP (m = 1)"),
@@ -29,7 +31,7 @@ const FLOWS: &[(&str, &str)] = &[
     ("vortex", "vortex (winds up)"),
 ];
 
-static PARAMS: [ParamSpec; 6] = [
+static PARAMS: [ParamSpec; 8] = [
     ParamSpec::choice("view", "view", "flow", VIEWS)
         .help("The flow experiment, or the kernels W(u) with their moment sums."),
     ParamSpec::choice("kernel", "kernel", "m4_prime", KERNELS)
@@ -45,6 +47,10 @@ static PARAMS: [ParamSpec; 6] = [
         .log()
         .unit("time")
         .help("Time per step; the flow map is exact."),
+    ParamSpec::number("overlap", "Beale: overlap eps/h", "1.5", 0.5, 4.0)
+        .help("The Gaussian mollifier's radius in particle spacings (view beale)."),
+    ParamSpec::integer("beale_iterations", "Beale: at most", "500", 1.0, 5000.0)
+        .help("Iterations of Beale's method (view beale)."),
 ];
 
 pub const SPEC: SceneSpec = SceneSpec {
@@ -78,6 +84,8 @@ pub struct Remeshing {
     remesh_change: [f64; 4],
     history: Vec<Record>,
     remeshes: u64,
+    /// The beale view's experiment, when that view is shown.
+    beale: Option<beale_view::BealeView>,
 }
 
 /// (t, L2 error, remeshing's change of each moment relative to the initial
@@ -126,7 +134,15 @@ impl Remeshing {
             remesh_change: [0.0; 4],
             history: Vec::new(),
             remeshes: 0,
+            beale: None,
         };
+        if scene.view == "beale" {
+            scene.beale = Some(beale_view::BealeView::new(
+                scene.kernel,
+                p.number("overlap"),
+                p.number("beale_iterations") as u32,
+            ));
+        }
         scene.record();
         scene
     }
@@ -201,7 +217,7 @@ impl Remeshing {
 
 impl Scene for Remeshing {
     fn step(&mut self) -> Result<(), String> {
-        if self.view == "kernels" {
+        if self.view != "flow" {
             return Ok(());
         }
         let (flow, dt) = (self.flow, self.dt);
@@ -218,6 +234,9 @@ impl Scene for Remeshing {
     }
 
     fn observables(&self) -> Vec<Observable> {
+        if let Some(b) = &self.beale {
+            return b.observables();
+        }
         let (t, e, d) = *self.history.last().expect("recorded at t = 0");
         vec![
             Observable::new("t", "time t", t),
@@ -248,6 +267,9 @@ impl Scene for Remeshing {
     }
 
     fn series(&self) -> Vec<Series> {
+        if let Some(b) = &self.beale {
+            return b.series();
+        }
         let rows = self
             .history
             .iter()
