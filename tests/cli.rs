@@ -536,7 +536,12 @@ fn a_live_parameter_keeps_the_run_and_any_other_restarts_it() {
 fn remeshing_beale_view_shows_the_iteration_slow_and_rough_where_remeshing_is_not() {
     let run = |overlap: &str| {
         json(&[
-            "run", "remeshing", "--set", "view=beale", "--set", &format!("overlap={overlap}"),
+            "run",
+            "remeshing",
+            "--set",
+            "view=beale",
+            "--set",
+            &format!("overlap={overlap}"),
         ])
     };
     let observable = |v: &Value, name: &str| v["observables"][name].as_f64().unwrap();
@@ -554,7 +559,9 @@ fn remeshing_beale_view_shows_the_iteration_slow_and_rough_where_remeshing_is_no
     // Little overlap: Beale converges to its tolerance, but changes sum Gamma
     // by orders of magnitude more than remeshing (measured 5.8e-6).
     assert!(observable(&tight, "beale_residual") < 1e-11);
-    assert!(observable(&tight, "beale_mass_change") > 100.0 * observable(&tight, "remesh_mass_change"));
+    assert!(
+        observable(&tight, "beale_mass_change") > 100.0 * observable(&tight, "remesh_mass_change")
+    );
     // eps = 1.5 h: 500 iterations leave a residual of 2.7e-4, decreasing all along.
     assert_eq!(observable(&wide, "beale_iterations"), 500.0);
     assert!(observable(&wide, "beale_residual") > 1e-5);
