@@ -66,6 +66,11 @@ pub trait Scene {
         None
     }
 
+    /// What the background work is, for the progress bar.
+    fn work_label(&self) -> &'static str {
+        "computing the sweep"
+    }
+
     /// Takes new values of its live parameters (see [`ParamSpec::live`])
     /// without starting over; false if it cannot (then it is rebuilt).
     fn retune(&mut self, _params: &Params) -> bool {

@@ -89,6 +89,10 @@ impl Run {
         self.scene.work(clock, budget_ms)
     }
 
+    pub fn work_label(&self) -> &'static str {
+        self.scene.work_label()
+    }
+
     /// All background work, to the end (the CLI and the tests).
     pub fn finish_work(&mut self, clock: &dyn Fn() -> f64) {
         while self.work(clock, 1e9).is_some() {}

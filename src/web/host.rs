@@ -489,7 +489,8 @@ impl Host {
                     attr(&bar, "style", &format!("width: {pct}%"));
                 }
                 if let Some(label) = self.progress.last_element_child() {
-                    label.set_text_content(Some(&format!("computing the sweep: {pct}%")));
+                    let what = self.run.work_label();
+                    label.set_text_content(Some(&format!("{what}: {pct}%")));
                 }
                 show(&self.progress, true);
                 self.dirty = true;

@@ -53,13 +53,14 @@ test('dragging the fit window and turning the view keep the run going', async ({
 
 test('an unperturbed twin stays identical and the reversal experiment completes', async ({ watched }) => {
   const { page, errors } = watched;
-  await page.goto('./?scene=lyapunov&atoms=216&twin=identical&reversal=on&reversal_t=1&steps=300');
+  await page.goto('./?scene=lyapunov&atoms=216&twin=identical&reversal=on&reversal_t=4&steps=300');
   await sceneReady(page);
+  await expect(page.locator('#progress')).toContainText('running the reversal experiment');
   await expect(page.locator('#obs-steps')).toHaveText('300', { timeout: 60_000 });
   await expect(page.locator('#obs-identical')).toHaveText('1');
   await expect(page.locator('#obs-separation')).toHaveText('0');
-  // T = 0.125 sqrt(2)^k up to 1: seven runs there and back.
-  await expect(page.locator('#obs-reversal_done')).toHaveText('7', { timeout: 60_000 });
+  // T = 0.125 sqrt(2)^k up to 4: eleven runs there and back.
+  await expect(page.locator('#obs-reversal_done')).toHaveText('11', { timeout: 60_000 });
   const d = await number(page, 'reversal_d');
   expect(d).toBeGreaterThan(0);
   expect(d).toBeLessThan(1e-6);

@@ -266,6 +266,10 @@ impl Scene for Lyapunov {
         self.reversal.as_mut()?.work(clock, budget_ms)
     }
 
+    fn work_label(&self) -> &'static str {
+        "running the reversal experiment"
+    }
+
     fn observables(&self) -> Vec<Observable> {
         let Some(tw) = &self.twins else {
             return Vec::new();
