@@ -59,11 +59,8 @@ fn every_atom_of_the_lattice_has_54_neighbours_inside_the_cutoff() {
     let s = fcc(10, 0.8442);
     let lj = LennardJones::new(2.5, Cutoff::Truncated);
     let n = s.atoms();
-    let r2 = |i: usize, j: usize| -> f64 {
-        (0..3)
-            .map(|k| s.minimum_image(s.x[i * 3 + k] - s.x[j * 3 + k], k).powi(2))
-            .sum()
-    };
+    let g = geometry(&s);
+    let r2 = |i: usize, j: usize| -> f64 { g.distance2(&s.x, i, j) };
     let count: Vec<usize> = (0..n)
         .map(|i| (0..n).filter(|&j| j != i && r2(i, j) < lj.rc2()).count())
         .collect();

@@ -4,7 +4,6 @@
 
 use crate::md::neighbours::Geometry;
 use crate::md::nve::{Nve, Scheme, Trajectory};
-use crate::md::real::Real;
 use crate::md::{LennardJones, System};
 
 use super::liquid::SKIN;
@@ -57,8 +56,7 @@ pub fn squared_separation(g: &Geometry, a: &[f64], b: &[f64], per_atom: &mut [f6
     for ((out, pa), pb) in per_atom.iter_mut().zip(a.chunks(d)).zip(b.chunks(d)) {
         *out = (0..d)
             .map(|k| {
-                let s = pa[k] - pb[k];
-                let s = s - g.edge[k] * (s / g.edge[k]).nearest();
+                let s = g.minimum_image(k, pa[k] - pb[k]);
                 s * s
             })
             .sum();

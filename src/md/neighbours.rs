@@ -19,15 +19,19 @@ pub struct Geometry {
 }
 
 impl Geometry {
+    /// The minimum image of a separation component s along axis k.
+    #[inline]
+    pub fn minimum_image(&self, k: usize, s: f64) -> f64 {
+        s - self.edge[k] * (s / self.edge[k]).nearest()
+    }
+
     /// Squared minimum-image distance and the separation vector i - j.
     #[inline]
     fn separation(&self, x: &[f64], i: usize, j: usize) -> (f64, [f64; 3]) {
         let mut d = [0.0; 3];
         let mut r2 = 0.0;
         for k in 0..self.dim {
-            let l = self.edge[k];
-            let mut s = x[i * self.dim + k] - x[j * self.dim + k];
-            s -= l * (s / l).nearest();
+            let s = self.minimum_image(k, x[i * self.dim + k] - x[j * self.dim + k]);
             d[k] = s;
             r2 += s * s;
         }
@@ -153,23 +157,27 @@ impl Cells {
         } else {
             &HALF_SHELL_2D
         };
-        let coord = [
+        let coord = self.coord(c);
+        offsets.iter().map(|o| self.offset(&coord, o)).collect()
+    }
+
+    /// The integer coordinates of cell c.
+    pub fn coord(&self, c: usize) -> [usize; 3] {
+        [
             c % self.m[0],
             (c / self.m[0]) % self.m[1],
             c / (self.m[0] * self.m[1]),
-        ];
-        offsets
-            .iter()
-            .map(|o| {
-                let mut idx = 0;
-                for k in (0..3).rev() {
-                    let mk = self.m[k] as i64;
-                    let ck = (coord[k] as i64 + o[k]).rem_euclid(mk);
-                    idx = idx * mk + ck;
-                }
-                idx as usize
-            })
-            .collect()
+        ]
+    }
+
+    /// The cell `o` cells away from the cell at `coord`, periodically.
+    fn offset(&self, coord: &[usize; 3], o: &[i64; 3]) -> usize {
+        let mut idx = 0;
+        for k in (0..3).rev() {
+            let mk = self.m[k] as i64;
+            idx = idx * mk + (coord[k] as i64 + o[k]).rem_euclid(mk);
+        }
+        idx as usize
     }
 }
 
@@ -199,11 +207,7 @@ impl Cells {
     /// m > 2 depth per axis.
     pub fn forward_block(&self, g: &Geometry, c: usize, depth: usize) -> Vec<(usize, [i64; 3])> {
         let r = depth as i64;
-        let coord = [
-            c % self.m[0],
-            (c / self.m[0]) % self.m[1],
-            c / (self.m[0] * self.m[1]),
-        ];
+        let coord = self.coord(c);
         let span = |k: usize| if k < g.dim { -r..=r } else { 0..=0 };
         let mut out = Vec::new();
         for oz in span(2) {
@@ -214,12 +218,7 @@ impl Cells {
                     if !forward {
                         continue;
                     }
-                    let mut idx = 0;
-                    for k in (0..3).rev() {
-                        let mk = self.m[k] as i64;
-                        idx = idx * mk + (coord[k] as i64 + o[k]).rem_euclid(mk);
-                    }
-                    out.push((idx as usize, o));
+                    out.push((self.offset(&coord, &o), o));
                 }
             }
         }

@@ -97,8 +97,7 @@ impl PairList {
         for (a, b) in x.chunks(g.dim).zip(self.reference.chunks(g.dim)) {
             let d2: f64 = (0..g.dim)
                 .map(|k| {
-                    let s = a[k].wide() - b[k];
-                    let s = s - g.edge[k] * (s / g.edge[k]).nearest();
+                    let s = g.minimum_image(k, a[k].wide() - b[k]);
                     s * s
                 })
                 .sum();
@@ -191,11 +190,7 @@ fn candidates<const D: usize>(g: &Geometry, reach: f64, x: &[f64], pairs: &mut V
         pairs.push((i.min(j), i.max(j)));
     };
     for c in 0..cells.count() {
-        let coord = [
-            c % cells.m[0],
-            (c / cells.m[0]) % cells.m[1],
-            c / (cells.m[0] * cells.m[1]),
-        ];
+        let coord = cells.coord(c);
         let stencil: Vec<StencilCell<D>> = cells
             .forward_block(g, c, STENCIL)
             .into_iter()

@@ -23,13 +23,6 @@ impl System {
         self.atoms() as f64 / self.volume()
     }
 
-    /// The minimum-image separation vector component d along axis k.
-    #[inline]
-    pub fn minimum_image(&self, d: f64, k: usize) -> f64 {
-        let l = self.edge[k];
-        d - l * (d / l).round()
-    }
-
     /// Total momentum per axis.
     pub fn momentum(&self) -> Vec<f64> {
         (0..self.dim)

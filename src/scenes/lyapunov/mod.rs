@@ -16,6 +16,7 @@ use crate::lyapunov::twins::{Precision, Twins};
 use crate::md::nve::Scheme;
 use crate::md::{Cutoff, LennardJones};
 use crate::render::Figure;
+use std::cell::Cell;
 
 const TWIN: &[(&str, &str)] = &[
     ("perturbed", "two velocities changed by ±eps"),
@@ -105,6 +106,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     build: |p| Box::new(Lyapunov::new(p)),
 };
 
+type FitKeyed = ((usize, Option<(f64, f64)>), Option<Fit>);
+
 /// Steps between two energy readings of each copy (a reading is an extra
 /// force evaluation with the energy sum, so not every step).
 const ENERGY_EVERY: u64 = 50;
@@ -118,6 +121,8 @@ pub struct Lyapunov {
     energies: Vec<[f64; 5]>,
     eps: f64,
     window: Option<(f64, f64)>,
+    /// The last fit and the (record length, window) it was made for.
+    fit_cache: Cell<Option<FitKeyed>>,
     delta_max: f64,
     t_max: f64,
     pub(super) camera: view::Camera,
@@ -169,6 +174,7 @@ impl Lyapunov {
             energies: Vec::new(),
             eps,
             window: None,
+            fit_cache: Cell::new(None),
             delta_max: 1.0,
             t_max: 10.0,
             camera: view::Camera::default(),
@@ -210,13 +216,23 @@ impl Lyapunov {
         ]);
     }
 
-    /// The fit over the chosen (or automatic) window.
+    /// The fit over the chosen (or automatic) window. A frame asks for it
+    /// from the readouts and the figure: it is computed once per state
+    /// (the record's length) and window.
     pub fn fit(&self) -> Option<Fit> {
         let tw = self.twins.as_ref()?;
+        let key = (tw.history.len(), self.window);
+        if let Some((k, fit)) = self.fit_cache.get() {
+            if k == key {
+                return fit;
+            }
+        }
         let window = self
             .window
-            .or_else(|| exponent::auto_window(&tw.history, tw.reference.atoms()))?;
-        exponent::fit_exponent(&tw.history, window)
+            .or_else(|| exponent::auto_window(&tw.history, tw.reference.atoms()));
+        let fit = window.and_then(|w| exponent::fit_exponent(&tw.history, w));
+        self.fit_cache.set(Some((key, fit)));
+        fit
     }
 
     pub fn twins(&self) -> Option<&Twins> {

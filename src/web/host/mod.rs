@@ -1,19 +1,26 @@
-//! The scene host: one scene on a page, its controls, the animation loop,
-//! the URL state, Share/Embed, and the PNG/CSV exports.
+//! The scene host: one scene on a page, its controls and the animation
+//! loop. The URL state and exports (`state`), the readouts (`readouts`),
+//! the event wiring (`wiring`) and embedding (`embedding`) are its parts.
+
+mod embedding;
+mod readouts;
+mod state;
+mod wiring;
+
+use wiring::{wire_keys, wire_pointer, wire_toolbar};
 
 use super::canvas::{MeasuredCanvas, TextSizes};
 use super::controls::{self, Control};
-use super::dom::{append, attr, document, download, el, on, show, typed, window};
+use super::dom::{append, attr, el, on, show, typed, window};
 use super::messages;
 use crate::render::chart::{self, PanelLayout};
-use crate::scenes::run::series_csv;
 use crate::scenes::{query, Params, Run, SceneSpec};
 use plotters::prelude::IntoDrawingArea;
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
-use web_sys::{Element, HtmlCanvasElement, HtmlInputElement, MouseEvent};
+use web_sys::{Element, HtmlCanvasElement, HtmlInputElement};
 
 /// A URL may ask for this many steps at the most (replayed on load).
 const MAX_REPLAY: u64 = 1_000_000;
@@ -283,67 +290,6 @@ impl Host {
         messages
     }
 
-    /// A command from the embedding page (see `messages`).
-    pub(super) fn obey(&mut self, command: messages::Command) {
-        match command {
-            messages::Command::Set(pairs) => {
-                let changes: Vec<(&str, String)> =
-                    pairs.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
-                let notes = self.set_params(&changes);
-                if !notes.is_empty() {
-                    messages::post(&serde_json::json!({
-                        "source": "particle-lab", "type": "notes", "notes": notes
-                    }));
-                }
-            }
-            messages::Command::Play(on) => {
-                self.playing = on && self.run.divergence_message().is_none();
-                self.update_play();
-            }
-            messages::Command::Reset => self.reset(),
-            messages::Command::Step(n) => {
-                self.run.advance(n);
-                self.update_url();
-            }
-        }
-        self.dirty = true;
-        self.last_post = f64::NEG_INFINITY;
-    }
-
-    /// The state message for the embedding page.
-    fn post_state(&mut self, now: f64) {
-        if !self.framed || (self.playing && now - self.last_post < POST_EVERY_MS) {
-            return;
-        }
-        self.last_post = now;
-        let number =
-            |x: f64| serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, Into::into);
-        let observables: serde_json::Map<String, serde_json::Value> = self
-            .run
-            .observables()
-            .into_iter()
-            .map(|o| (o.name, number(o.value)))
-            .collect();
-        let params: serde_json::Map<String, serde_json::Value> = self
-            .run
-            .params
-            .iter()
-            .map(|(k, v)| (k.to_string(), serde_json::to_value(v).unwrap_or_default()))
-            .collect();
-        let diverged = self.run.divergence_message();
-        messages::post(&serde_json::json!({
-            "source": "particle-lab",
-            "type": "state",
-            "scene": self.spec.name,
-            "steps": self.run.steps(),
-            "playing": self.playing,
-            "status": if diverged.is_some() { "diverged" } else { "ok" },
-            "diverged": diverged,
-            "params": params,
-            "observables": observables,
-        }));
-    }
-
     /// Sets one parameter from raw text, as a control would.
     pub fn set_param(&mut self, name: &str, raw: &str) {
         let _ = self.set_params(&[(name, raw.to_string())]);
@@ -384,49 +330,6 @@ impl Host {
         for m in messages {
             let n = el("p", "notice", m);
             append(&self.notices, &n);
-        }
-    }
-
-    /// The query that reproduces this state: every parameter, the step count
-    /// and the speed.
-    fn state_query(&self, embed: bool) -> String {
-        let values: Vec<(&str, String)> = self
-            .run
-            .params
-            .iter()
-            .map(|(k, v)| (k, v.to_string()))
-            .collect();
-        let mut pairs: Vec<(&str, &str)> = vec![("scene", self.spec.name)];
-        pairs.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
-        let steps = self.run.steps().to_string();
-        let speed = self.speed.to_string();
-        pairs.push(("steps", &steps));
-        pairs.push(("speed", &speed));
-        if embed {
-            pairs.push(("embed", "1"));
-        }
-        query::build(pairs)
-    }
-
-    fn page_url(&self, q: &str) -> String {
-        let loc = window().location();
-        let base = format!(
-            "{}{}",
-            loc.origin().unwrap_or_default(),
-            loc.pathname().unwrap_or_default()
-        );
-        format!("{base}{q}")
-    }
-
-    fn update_url(&self) {
-        let embed = window()
-            .location()
-            .search()
-            .unwrap_or_default()
-            .contains("embed=1");
-        let q = self.state_query(embed);
-        if let Ok(h) = window().history() {
-            let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&q));
         }
     }
 
@@ -537,198 +440,6 @@ impl Host {
         }
         attr(&self.canvas, "data-steps", &self.run.steps().to_string());
     }
-
-    /// The step count and the observables. The rows are built once and
-    /// then only their changed texts are set, so a frame does not rebuild
-    /// (and re-lay out) the readout panel.
-    fn render_readouts(&self) {
-        let mut values = vec![(
-            "steps".to_string(),
-            "step".to_string(),
-            self.run.steps().to_string(),
-        )];
-        values.extend(
-            self.run
-                .observables()
-                .into_iter()
-                .map(|o| (o.name, o.label, format_readout(o.value))),
-        );
-        let mut shown = self.readout_cells.borrow_mut();
-        let same_rows = shown.len() == values.len()
-            && shown
-                .iter()
-                .zip(&values)
-                .all(|((name, _, _), v)| *name == v.0);
-        if !same_rows {
-            self.readouts.set_inner_html("");
-            shown.clear();
-            for (name, label, text) in values {
-                let row = el("div", "readout", "");
-                append(&row, &el("span", "name", &label));
-                let out = el("output", "", &text);
-                attr(&out, "id", &format!("obs-{name}"));
-                append(&row, &out);
-                append(&self.readouts, &row);
-                shown.push((name, out, text));
-            }
-            return;
-        }
-        for ((_, out, last), (_, _, text)) in shown.iter_mut().zip(values) {
-            if *last != text {
-                out.set_text_content(Some(&text));
-                *last = text;
-            }
-        }
-    }
-
-    fn export_csv(&self) {
-        let csv: String = self.run.series().iter().map(series_csv).collect();
-        let href = format!(
-            "data:text/csv;charset=utf-8,{}",
-            js_sys::encode_uri_component(&csv)
-        );
-        download(&href, &format!("{}.csv", self.spec.name));
-    }
-
-    fn export_png(&self) {
-        if let Ok(href) = self.canvas.to_data_url() {
-            download(&href, &format!("{}.png", self.spec.name));
-        }
-    }
-
-    fn share(&self, embed: bool) {
-        let url = self.page_url(&self.state_query(embed));
-        let text = if embed {
-            format!("<iframe src=\"{url}\" width=\"960\" height=\"640\" style=\"border:0\" title=\"{}\"></iframe>", self.spec.title)
-        } else {
-            url
-        };
-        let target = if embed { &self.embed_code } else { &self.share };
-        target.set_value(&text);
-        target.select();
-        // The clipboard may be refused (no permission, no focus): the text
-        // stays selected in the box either way.
-        let _ = window().navigator().clipboard().write_text(&text);
-    }
-}
-
-fn format_readout(x: f64) -> String {
-    if x.is_nan() {
-        "undefined".into()
-    } else if x.is_infinite() {
-        if x > 0.0 {
-            "unbounded".into()
-        } else {
-            "-unbounded".into()
-        }
-    } else if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
-        format!("{x:.6e}")
-    } else {
-        format!("{:.6}", x)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
-    }
-}
-
-fn wire_toolbar(host: &Shared, [play, step, reset, share, embed, png, csv]: [&Element; 7]) {
-    let h = host.clone();
-    on(play, "click", move |_| {
-        let mut h = h.borrow_mut();
-        h.playing = !h.playing && h.run.divergence_message().is_none();
-        h.update_play();
-        if !h.playing {
-            h.update_url();
-        }
-    });
-    let h = host.clone();
-    on(step, "click", move |_| {
-        let mut h = h.borrow_mut();
-        h.run.step();
-        h.update_url();
-        h.dirty = true;
-    });
-    let h = host.clone();
-    on(reset, "click", move |_| h.borrow_mut().reset());
-    let h = host.clone();
-    on(share, "click", move |_| h.borrow().share(false));
-    let h = host.clone();
-    on(embed, "click", move |_| h.borrow().share(true));
-    let h = host.clone();
-    on(png, "click", move |_| h.borrow().export_png());
-    let h = host.clone();
-    on(csv, "click", move |_| h.borrow().export_csv());
-    let h = host.clone();
-    let input = host.borrow().speed_input.clone();
-    on(&input.clone(), "change", move |_| {
-        let mut h = h.borrow_mut();
-        let mut messages = Vec::new();
-        let pairs = [("speed".to_string(), input.value())];
-        h.speed = host_number(&pairs, "speed", (h.spec.speed, 1, MAX_SPEED), &mut messages);
-        input.set_value(&h.speed.to_string());
-        h.show_messages(&messages);
-        h.update_url();
-    });
-}
-
-/// Dragging on a panel asks the scene which parameters that point sets.
-fn wire_pointer(host: &Shared) {
-    let canvas = host.borrow().canvas.clone();
-    let drag = {
-        let host = host.clone();
-        move |e: web_sys::Event, always: bool| {
-            let Some(m) = e.dyn_ref::<MouseEvent>() else {
-                return;
-            };
-            if !always && m.buttons() & 1 == 0 {
-                return;
-            }
-            let mut h = host.borrow_mut();
-            let dpr = window().device_pixel_ratio().max(1.0);
-            let (px, py) = (m.offset_x() as f64 * dpr, m.offset_y() as f64 * dpr);
-            let hit = h
-                .layouts
-                .iter()
-                .find_map(|l| l.to_data(px, py).map(|(x, y)| (l.id, x, y)));
-            if let Some((panel, x, y)) = hit {
-                let changes = h.run.drag(panel, x, y);
-                if !changes.is_empty() {
-                    e.prevent_default();
-                    let _ = h.set_params(&changes);
-                }
-            }
-        }
-    };
-    let d = drag.clone();
-    on(&canvas, "pointerdown", move |e| d(e, true));
-    on(&canvas, "pointermove", move |e| drag(e, false));
-}
-
-/// Space plays or pauses, "s" steps, "r" resets (not while typing).
-fn wire_keys(host: &Shared) {
-    let h = host.clone();
-    on(&document(), "keydown", move |e| {
-        if controls::is_text_entry(e.target()) {
-            return;
-        }
-        let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
-            return;
-        };
-        let mut h = h.borrow_mut();
-        match k.key().as_str() {
-            " " => {
-                e.prevent_default();
-                h.playing = !h.playing && h.run.divergence_message().is_none();
-                h.update_play();
-            }
-            "s" => {
-                h.run.step();
-                h.dirty = true;
-            }
-            "r" => h.reset(),
-            _ => {}
-        }
-    });
 }
 
 fn start_loop(host: &Shared) {
