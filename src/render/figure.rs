@@ -120,6 +120,17 @@ pub fn log10(v: f64) -> f64 {
     }
 }
 
+/// The smallest and largest finite value, None if there is none (axis
+/// ranges; NaN marks a break in a line, infinities a log of zero).
+pub fn finite_range(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64)> {
+    values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold(None, |range, v| {
+            Some(range.map_or((v, v), |(lo, hi): (f64, f64)| (lo.min(v), hi.max(v))))
+        })
+}
+
 /// Something drawn in a panel, in data coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Item {

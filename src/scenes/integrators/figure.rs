@@ -2,7 +2,7 @@
 
 use super::sweeps::REVERSAL_STEPS;
 use super::Integrators;
-use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{finite_range, log10, Axis, Figure, Item, Panel, Rgba};
 
 const QUADRANTS: [[f64; 4]; 4] = [
     [0.0, 0.0, 0.5, 0.5],
@@ -23,14 +23,9 @@ pub fn build(s: &Integrators) -> Figure {
 
 /// A range holding every finite value, padded; `fallback` if there is none.
 fn bounds(values: impl Iterator<Item = f64>, pad: f64, fallback: (f64, f64)) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if lo > hi {
+    let Some((lo, hi)) = finite_range(values) else {
         return fallback;
-    }
+    };
     let span = (hi - lo).max(1e-12);
     (lo - pad * span, hi + pad * span)
 }

@@ -5,7 +5,7 @@
 use super::view::{box_edges, REACH};
 use super::Lyapunov;
 use crate::lyapunov::exponent;
-use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{finite_range, log10, Axis, Figure, Item, Panel, Rgba};
 
 /// Colour bands of the drift |r_i - r'_i|: one per decade from 1e-12 to 1.
 const LOWEST_DECADE: i32 = -12;
@@ -115,16 +115,7 @@ fn separation(s: &Lyapunov) -> Panel {
         .map(|&(t, d)| (t, log10(d)))
         .collect();
     let saturation = log10(exponent::saturation(n, s.edge()));
-    let lowest = line
-        .iter()
-        .map(|p| p.1)
-        .filter(|y| y.is_finite())
-        .fold(f64::INFINITY, f64::min);
-    let y_min = if lowest.is_finite() {
-        lowest.floor()
-    } else {
-        -30.0
-    };
+    let y_min = finite_range(line.iter().map(|p| p.1)).map_or(-30.0, |(lo, _)| lo.floor());
     let y_max = saturation.ceil() + 1.0;
     let mut items = Vec::new();
     let fit = s.fit();
@@ -193,17 +184,8 @@ fn reversal(s: &Lyapunov) -> Panel {
     };
     let points: Vec<(f64, f64)> = r.results.iter().map(|&(t, d)| (t, log10(d))).collect();
     let t_end = points.last().map_or(1.0, |p| p.0.max(0.5));
-    let (lo, hi) = points
-        .iter()
-        .filter(|p| p.1.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    let (y_min, y_max) = if lo.is_finite() {
-        (lo.floor() - 1.0, hi.ceil() + 1.0)
-    } else {
-        (-30.0, 0.0)
-    };
+    let (y_min, y_max) = finite_range(points.iter().map(|p| p.1))
+        .map_or((-30.0, 0.0), |(lo, hi)| (lo.floor() - 1.0, hi.ceil() + 1.0));
     let mut items = vec![
         Item::Line {
             points: points.clone(),
@@ -242,18 +224,13 @@ fn energies(s: &Lyapunov) -> Panel {
     let e = s.energies();
     let e0 = e.first().map_or(0.0, |r| r[1]);
     let series = |k: usize| -> Vec<(f64, f64)> { e.iter().map(|r| (r[0], r[k] - e0)).collect() };
-    let (lo, hi) = e
-        .iter()
-        .flat_map(|r| [r[1] - e0, r[2] - e0])
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    let pad = if lo.is_finite() {
-        (0.1 * (hi - lo)).max(1e-6)
-    } else {
-        1.0
-    };
+    let (lo, hi) = finite_range(e.iter().flat_map(|r| [r[1] - e0, r[2] - e0])).map_or(
+        (-1.0, 1.0),
+        |(lo, hi)| {
+            let pad = (0.1 * (hi - lo)).max(1e-6);
+            (lo - pad, hi + pad)
+        },
+    );
     let t_end = e.last().map_or(1.0, |r| r[0].max(1.0));
     let items = vec![
         Item::Line {
@@ -274,11 +251,7 @@ fn energies(s: &Lyapunov) -> Panel {
         title: "total energy per atom of each copy, change since t = 0".into(),
         frame: FRAME,
         x: Axis::linear("t", 0.0, t_end),
-        y: Axis::linear(
-            "ΔE/N",
-            if lo.is_finite() { lo - pad } else { -1.0 },
-            if hi.is_finite() { hi + pad } else { 1.0 },
-        ),
+        y: Axis::linear("ΔE/N", lo, hi),
         equal_aspect: false,
         mesh: true,
         items,

@@ -3,7 +3,7 @@
 
 use super::Md;
 use crate::integrators::Integrator;
-use crate::render::{Axis, Figure, Item, Panel, Rgba};
+use crate::render::{finite_range, Axis, Figure, Item, Panel, Rgba};
 
 /// Depth bands of the projection.
 const BANDS: usize = 6;
@@ -61,18 +61,10 @@ fn series(s: &Md, f: &dyn Fn(&crate::md::thermo::Thermo) -> f64) -> Vec<(f64, f6
 }
 
 fn bounds(points: &[Vec<(f64, f64)>]) -> (f64, f64) {
-    let (lo, hi) = points
-        .iter()
-        .flatten()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    if lo.is_finite() {
+    finite_range(points.iter().flatten().map(|p| p.1)).map_or((0.0, 1.0), |(lo, hi)| {
         let pad = 0.05 * (hi - lo).max(1e-6);
         (lo - pad, hi + pad)
-    } else {
-        (0.0, 1.0)
-    }
+    })
 }
 
 fn energies(s: &Md) -> Panel {

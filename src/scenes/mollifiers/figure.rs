@@ -5,7 +5,7 @@ use super::{Mollifiers, RATIOS, SWEEP_EPS, WINDOW};
 use crate::kernels::approximation::{
     l2_error_1d, particles_1d, particles_2d, smoothed_1d, smoothed_2d,
 };
-use crate::render::{field_cells, log10, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{field_cells, finite_range, log10, Axis, Figure, Item, Panel, Rgba};
 use crate::scenes::Series;
 
 /// Probe points of the 1-D curves and of each side of the 2-D grid.
@@ -131,17 +131,9 @@ fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
         .iter()
         .map(|p| (p.0, log10((p.2 - p.1).abs())))
         .collect();
-    let (elo, ehi) = errs
-        .iter()
-        .filter(|p| p.1.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    let (elo, ehi) = if elo.is_finite() {
-        (elo.floor().max(-16.0), ehi.ceil().max(elo.floor() + 1.0))
-    } else {
-        (-16.0, 0.0)
-    };
+    let (elo, ehi) = finite_range(errs.iter().map(|p| p.1)).map_or((-16.0, 0.0), |(lo, hi)| {
+        (lo.floor().max(-16.0), hi.ceil().max(lo.floor() + 1.0))
+    });
     let error = Panel {
         id: "error",
         title: "pointwise error |u_h,eps - u|".into(),
@@ -233,17 +225,8 @@ fn sweep(s: &Mollifiers) -> Panel {
             label: Some(format!("C1 eps^{order} (eq. 46)")),
         });
     }
-    let (lo, hi) = ys
-        .iter()
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(*v), b.max(*v))
-        });
-    let (lo, hi) = if lo.is_finite() {
-        (lo.floor() - 0.5, hi.ceil() + 0.5)
-    } else {
-        (-8.0, 0.0)
-    };
+    let (lo, hi) = finite_range(ys.iter().copied())
+        .map_or((-8.0, 0.0), |(lo, hi)| (lo.floor() - 0.5, hi.ceil() + 0.5));
     let done = s.next >= RATIOS.len() * SWEEP_EPS.len();
     let note = if done {
         String::new()

@@ -5,7 +5,7 @@ use super::beale_view::BealeView;
 use super::{Record, Remeshing};
 use crate::kernels::interpolation::moment_sum;
 use crate::kernels::Kernel;
-use crate::render::{field_cells, log10, Axis, Figure, Item, Panel, Rgba};
+use crate::render::{field_cells, finite_range, log10, Axis, Figure, Item, Panel, Rgba};
 use crate::scenes::Series;
 
 pub fn build(s: &Remeshing) -> Figure {
@@ -288,14 +288,7 @@ fn beale_panels(b: &BealeView) -> Vec<Panel> {
 
 /// Whole decades around the finite values (a default when there are none).
 fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-            (a.min(v), b.max(v))
-        });
-    if lo.is_finite() {
+    finite_range(values).map_or((-16.0, 0.0), |(lo, hi)| {
         (lo.floor(), hi.ceil().max(lo.floor() + 1.0))
-    } else {
-        (-16.0, 0.0)
-    }
+    })
 }
