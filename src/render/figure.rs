@@ -83,7 +83,7 @@ impl Rgba {
 
 /// One axis of a panel. With `log10`, the data are already log10 of the
 /// quantity and the ticks are labelled as powers of ten.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Axis {
     pub label: String,
     pub min: f64,
@@ -163,8 +163,9 @@ pub enum Item {
 }
 
 /// One chart. `frame` places it on the canvas as fractions [x0, y0, x1, y1]
-/// of the width and height (y down).
-#[derive(Clone, Debug, PartialEq)]
+/// of the width and height (y down). Build it with `..Panel::default()` so
+/// fields added later (layout hints) need no change in the scenes.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Panel {
     pub id: &'static str,
     pub title: String,
@@ -176,6 +177,29 @@ pub struct Panel {
     /// Draw axes and grid (false for a panel of text).
     pub mesh: bool,
     pub items: Vec<Item>,
+    /// The colour scale of a field drawn in this panel, shown beside it.
+    pub colorbar: Option<ColorScale>,
+}
+
+/// Which colour map a field uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum ColorMap {
+    /// [`Rgba::diverging`] over [-1, 1] of value / max |value|: signed fields.
+    #[default]
+    Diverging,
+    /// [`Rgba::sequential`] over [0, 1] of (value - min) / (max - min).
+    Sequential,
+}
+
+/// A colour bar: what the colours of a field mean.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ColorScale {
+    pub label: String,
+    pub min: f64,
+    pub max: f64,
+    pub map: ColorMap,
+    /// The values are log10 of the quantity (ticks as powers of ten).
+    pub log10: bool,
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]

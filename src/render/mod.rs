@@ -8,4 +8,6 @@ pub mod figure;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
 
-pub use figure::{field_cells, finite_range, log10, Axis, Figure, Item, Panel, Rgba};
+pub use figure::{
+    field_cells, finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba,
+};

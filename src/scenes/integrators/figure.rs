@@ -89,6 +89,7 @@ fn portrait(s: &Integrators) -> Panel {
         equal_aspect: s.problem.portrait_axes() == ("x", "y"),
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -116,6 +117,7 @@ fn energy(s: &Integrators) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -145,6 +147,7 @@ fn area(s: &Integrators) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -183,6 +186,7 @@ fn reversal(s: &Integrators) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -233,6 +237,7 @@ fn sweep_panel(
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 

@@ -34,6 +34,7 @@ fn message_panel(id: &'static str, title: &str, frame: [f64; 4], text: String) -
             text,
             color: Rgba::BLACK,
         }],
+        ..Panel::default()
     }
 }
 
@@ -95,6 +96,7 @@ fn atoms(s: &Lyapunov) -> Panel {
         equal_aspect: true,
         mesh: false,
         items,
+        ..Panel::default()
     }
 }
 
@@ -174,6 +176,7 @@ fn separation(s: &Lyapunov) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -216,6 +219,7 @@ fn reversal(s: &Lyapunov) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -255,5 +259,6 @@ fn energies(s: &Lyapunov) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }

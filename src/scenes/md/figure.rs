@@ -50,6 +50,7 @@ fn atoms(s: &Md) -> Panel {
         equal_aspect: true,
         mesh: false,
         items,
+        ..Panel::default()
     }
 }
 
@@ -97,6 +98,7 @@ fn energies(s: &Md) -> Panel {
                 label: Some("potential".into()),
             },
         ],
+        ..Panel::default()
     }
 }
 
@@ -127,5 +129,6 @@ fn state(s: &Md) -> Panel {
                 label: Some("P".into()),
             },
         ],
+        ..Panel::default()
     }
 }

@@ -126,6 +126,7 @@ fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
                 label: Some("smoothed particles (eq. 45)".into()),
             },
         ],
+        ..Panel::default()
     };
     let errs: Vec<(f64, f64)> = prof
         .iter()
@@ -148,6 +149,7 @@ fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
             width: 2,
             label: None,
         }],
+        ..Panel::default()
     };
     vec![approximation, error]
 }
@@ -167,6 +169,7 @@ fn field_panels(s: &Mollifiers) -> Vec<Panel> {
         equal_aspect: true,
         mesh: true,
         items,
+        ..Panel::default()
     };
     vec![
         panel(
@@ -245,5 +248,6 @@ fn sweep(s: &Mollifiers) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }

@@ -119,6 +119,7 @@ fn gas(s: &Neighbours) -> Panel {
         equal_aspect: true,
         mesh: false,
         items,
+        ..Panel::default()
     }
 }
 
@@ -183,5 +184,6 @@ fn cost(s: &Neighbours) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }

@@ -57,6 +57,7 @@ fn kernel_panels(selected: Kernel) -> Vec<Panel> {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     };
     let m = moment_series(selected);
     let moments = Panel {
@@ -87,6 +88,7 @@ fn kernel_panels(selected: Kernel) -> Vec<Panel> {
                 )),
             })
             .collect(),
+        ..Panel::default()
     };
     vec![kernels, moments]
 }
@@ -120,6 +122,7 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
         equal_aspect: true,
         mesh: true,
         items,
+        ..Panel::default()
     };
     let every = if s.every == 0 {
         "never remeshed".to_string()
@@ -185,6 +188,7 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
                     label: Some("|Δ Σ Γ|x|²| / initial".into()),
                 },
             ],
+            ..Panel::default()
         },
     ]
 }
@@ -217,6 +221,7 @@ fn beale_panels(b: &BealeView) -> Vec<Panel> {
             width: 2,
             label: Some(format!("{} iterations", b.beale.iterations)),
         }],
+        ..Panel::default()
     };
     let per_volume = |x: f64, g: f64| (x, g / (b.new_x[1] - b.new_x[0]));
     // The old particles' own volumes differ; their value is u(x) itself.
@@ -250,6 +255,7 @@ fn beale_panels(b: &BealeView) -> Vec<Panel> {
             line(&b.beale.strengths, 1, "Beale"),
             line(&b.remeshed, 0, "remeshed"),
         ],
+        ..Panel::default()
     };
     let error = |field: &[f64]| -> Vec<(f64, f64)> {
         b.new_x
@@ -282,6 +288,7 @@ fn beale_panels(b: &BealeView) -> Vec<Panel> {
                 label: Some("remeshed".into()),
             },
         ],
+        ..Panel::default()
     };
     vec![residual, strengths, field]
 }

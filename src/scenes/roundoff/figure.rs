@@ -95,6 +95,7 @@ fn ucurve(s: &Roundoff) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -144,6 +145,7 @@ fn example(s: &Roundoff) -> Panel {
         equal_aspect: false,
         mesh: false,
         items,
+        ..Panel::default()
     }
 }
 
@@ -195,5 +197,6 @@ fn digits(s: &Roundoff) -> Panel {
                 label: None,
             },
         ],
+        ..Panel::default()
     }
 }

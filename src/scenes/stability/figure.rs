@@ -96,6 +96,7 @@ fn z_plane(s: &Stability) -> Panel {
         equal_aspect: true,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -184,6 +185,7 @@ fn trajectory(s: &Stability) -> Panel {
         equal_aspect: false,
         mesh: true,
         items,
+        ..Panel::default()
     }
 }
 
@@ -261,5 +263,6 @@ fn oscillator(s: &Stability) -> Panel {
                 label: Some("eigenvalues of G".into()),
             },
         ],
+        ..Panel::default()
     }
 }
