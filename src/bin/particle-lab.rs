@@ -62,10 +62,15 @@ mod cli {
             steps: u64,
             #[arg(long)]
             out: PathBuf,
+            /// Width in CSS pixels: the layout is the page's at this width.
             #[arg(long, default_value_t = 1200)]
             width: u32,
-            #[arg(long, default_value_t = 720)]
-            height: u32,
+            /// Height in CSS pixels (default: what the layout needs at that width).
+            #[arg(long)]
+            height: Option<u32>,
+            /// Pixels per CSS pixel in a PNG (2 for a sharp slide).
+            #[arg(long, default_value_t = 1.0)]
+            scale: f64,
         },
         /// Print a performance table (all of them without a name).
         Bench {
@@ -154,9 +159,15 @@ mod cli {
                 out,
                 width,
                 height,
+                scale,
             } => {
                 let (run, _) = prepare(&scene, &set, steps)?;
-                native::save(&run.figure(), &out, (width, height)).map_err(Usage)?;
+                let size = native::Size {
+                    width: width.max(1) as f64,
+                    height: height.map(|h| h.max(1) as f64),
+                    scale: scale.clamp(0.25, 8.0),
+                };
+                native::save(&run.figure(), &out, size).map_err(Usage)?;
                 if let Some(msg) = run.divergence_message() {
                     eprintln!("{msg}");
                 }

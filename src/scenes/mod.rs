@@ -12,7 +12,6 @@ pub mod md;
 pub mod mollifiers;
 pub mod neighbours;
 pub mod params;
-pub mod query;
 pub mod remeshing;
 pub mod roundoff;
 pub mod run;

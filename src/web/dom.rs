@@ -61,3 +61,14 @@ pub fn download(href: &str, name: &str) {
     a.set_download(name);
     a.click();
 }
+
+/// Disables (or enables) a button, saying why in its tooltip.
+pub fn set_disabled(e: &Element, disabled: bool, why: &str) {
+    if disabled {
+        attr(e, "disabled", "");
+        attr(e, "title", why);
+    } else {
+        let _ = e.remove_attribute("disabled");
+        let _ = e.remove_attribute("title");
+    }
+}

@@ -10,7 +10,7 @@ pub mod host;
 mod messages;
 mod panic;
 
-use crate::scenes::{find, names, query};
+use crate::page::request::{self, Request};
 use wasm_bindgen::prelude::*;
 
 /// The page's entry point (called by the `particle-lab-web` binary's main;
@@ -27,31 +27,24 @@ pub fn start() {
 
 /// Mounts what `search` (a URL query) asks for into `root`.
 pub fn mount_from_query(root: &web_sys::Element, search: &str) -> Option<host::Shared> {
-    let pairs = query::parse(search);
-    if let Some((_, name)) = pairs.iter().find(|(k, _)| k == "bench") {
-        bench_page(root, name);
-        return None;
-    }
-    let scene = pairs
-        .iter()
-        .rev()
-        .find(|(k, _)| k == "scene")
-        .map(|(_, v)| v.clone());
-    let embed = pairs.iter().any(|(k, v)| k == "embed" && v == "1");
-    match scene.as_deref().map(|s| (s, find(s))) {
-        Some((_, Some(spec))) => Some(host::mount(root, spec, &pairs, embed)),
-        Some((name, None)) => {
-            gallery::mount(
-                root,
-                Some(format!("unknown scene '{name}'; known: {}", names())),
-            );
+    match request::parse(search) {
+        Request::Bench(name) => {
+            bench_page(root, &name);
             None
         }
-        None => {
-            gallery::mount(root, None);
+        Request::Gallery { notice } => {
+            gallery::mount(root, notice);
             None
         }
+        Request::Scene(req) => Some(host::mount(root, req)),
     }
+}
+
+/// The last drawing's boxes and the layout problems found in them (JSON),
+/// for the browser tests.
+#[wasm_bindgen]
+pub fn layout_report() -> String {
+    host::layout_report()
 }
 
 /// `?bench=NAME`: runs the same benchmark as `particle-lab bench NAME`, in

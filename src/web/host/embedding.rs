@@ -1,64 +1,55 @@
 //! The host's side of embedding: commands from the embedding page and the
-//! state posted back to it (the protocol is in `web::messages`).
+//! state posted back to it (the protocol is in `crate::page::command`).
 
 use super::{Host, POST_EVERY_MS};
+use crate::page::Command;
 use crate::web::messages;
+use serde_json::{json, Value};
 
 impl Host {
-    /// A command from the embedding page (see `messages`).
-    pub(crate) fn obey(&mut self, command: messages::Command) {
-        match command {
-            messages::Command::Set(pairs) => {
-                let changes: Vec<(&str, String)> =
-                    pairs.iter().map(|(k, v)| (k.as_str(), v.clone())).collect();
-                let notes = self.set_params(&changes);
-                if !notes.is_empty() {
-                    messages::post(&serde_json::json!({
-                        "source": "particle-lab", "type": "notes", "notes": notes
-                    }));
-                }
-            }
-            messages::Command::Play(on) => {
-                self.playing = on && self.run.divergence_message().is_none();
-                self.update_play();
-            }
-            messages::Command::Reset => self.reset(),
-            messages::Command::Step(n) => {
-                self.run.advance(n);
-                self.update_url();
-            }
+    /// A command from the embedding page: applied like any other, with the
+    /// notices it produced posted back.
+    pub(crate) fn obey(&mut self, command: Command) {
+        let out = self.command(command);
+        if !out.notices.is_empty() {
+            messages::post(&json!({
+                "source": "particle-lab", "type": "notes", "notes": out.notices
+            }));
         }
-        self.dirty = true;
-        self.last_post = f64::NEG_INFINITY;
+    }
+
+    /// Tells the embedding page the scene listens.
+    pub(super) fn post_ready(&self) {
+        messages::post(&json!({
+            "source": "particle-lab", "type": "ready", "scene": self.session.spec().name
+        }));
     }
 
     /// The state message for the embedding page.
     pub(super) fn post_state(&mut self, now: f64) {
-        if !self.framed || (self.playing && now - self.last_post < POST_EVERY_MS) {
+        if !self.framed || (self.session.playing && now - self.last_post < POST_EVERY_MS) {
             return;
         }
         self.last_post = now;
-        let number =
-            |x: f64| serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, Into::into);
-        let observables: serde_json::Map<String, serde_json::Value> = self
-            .run
+        let number = |x: f64| serde_json::Number::from_f64(x).map_or(Value::Null, Into::into);
+        let run = &self.session.run;
+        let observables: serde_json::Map<String, Value> = run
             .observables()
             .into_iter()
             .map(|o| (o.name, number(o.value)))
             .collect();
-        let params: serde_json::Map<String, serde_json::Value> = self
-            .run
+        let params: serde_json::Map<String, Value> = run
             .params
             .iter()
             .map(|(k, v)| (k.to_string(), serde_json::to_value(v).unwrap_or_default()))
             .collect();
-        let diverged = self.run.divergence_message();
-        messages::post(&serde_json::json!({
+        let diverged = run.divergence_message();
+        messages::post(&json!({
             "source": "particle-lab",
             "type": "state",
-            "scene": self.spec.name,
-            "steps": self.run.steps(),
-            "playing": self.playing,
+            "scene": self.session.spec().name,
+            "steps": run.steps(),
+            "playing": self.session.playing,
             "status": if diverged.is_some() { "diverged" } else { "ok" },
             "diverged": diverged,
             "params": params,

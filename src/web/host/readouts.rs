@@ -12,10 +12,11 @@ impl Host {
         let mut values = vec![(
             "steps".to_string(),
             "step".to_string(),
-            self.run.steps().to_string(),
+            self.session.run.steps().to_string(),
         )];
         values.extend(
-            self.run
+            self.session
+                .run
                 .observables()
                 .into_iter()
                 .map(|o| (o.name, o.label, format_readout(o.value))),
@@ -27,7 +28,7 @@ impl Host {
                 .zip(&values)
                 .all(|((name, _, _), v)| *name == v.0);
         if !same_rows {
-            self.readouts.set_inner_html("");
+            self.els.readouts.set_inner_html("");
             shown.clear();
             for (name, label, text) in values {
                 let row = el("div", "readout", "");
@@ -35,7 +36,7 @@ impl Host {
                 let out = el("output", "", &text);
                 attr(&out, "id", &format!("obs-{name}"));
                 append(&row, &out);
-                append(&self.readouts, &row);
+                append(&self.els.readouts, &row);
                 shown.push((name, out, text));
             }
             return;
@@ -50,14 +51,8 @@ impl Host {
 }
 
 fn format_readout(x: f64) -> String {
-    if x.is_nan() {
-        "undefined".into()
-    } else if x.is_infinite() {
-        if x > 0.0 {
-            "unbounded".into()
-        } else {
-            "-unbounded".into()
-        }
+    if !x.is_finite() {
+        "not computed".into()
     } else if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
         format!("{x:.6e}")
     } else {

@@ -1,58 +1,56 @@
-//! The host's event wiring: toolbar buttons, dragging on the canvas, and
-//! the keyboard.
+//! Events become commands: the toolbar, the banner's Reset, dragging on
+//! the canvas and the keyboard all go through `Host::command`.
 
-use super::{host_number, Shared, MAX_SPEED};
+use super::Shared;
+use crate::page::command::{self, Command};
 use crate::web::controls;
 use crate::web::dom::{document, on, window};
 use wasm_bindgen::JsCast;
 use web_sys::{Element, MouseEvent};
 
-pub(super) fn wire_toolbar(
-    host: &Shared,
-    [play, step, reset, share, embed, png, csv]: [&Element; 7],
-) {
+pub(super) fn wire(host: &Shared) {
+    let (t, status_reset) = {
+        let h = host.borrow();
+        let t = &h.els.toolbar;
+        let buttons = [
+            &t.play, &t.step, &t.reset, &t.share, &t.embed, &t.png, &t.csv,
+        ];
+        (buttons.map(Element::clone), h.els.status_reset.clone())
+    };
+    let [play, step, reset, share, embed, png, csv] = t;
+    command_on(host, &play, || Command::Toggle);
+    command_on(host, &step, || Command::Step(1));
+    command_on(host, &reset, || Command::Reset);
+    command_on(host, &status_reset, || Command::Reset);
     let h = host.clone();
-    on(play, "click", move |_| {
-        let mut h = h.borrow_mut();
-        h.playing = !h.playing && h.run.divergence_message().is_none();
-        h.update_play();
-        if !h.playing {
-            h.update_url();
-        }
-    });
+    on(&share, "click", move |_| h.borrow().share(false));
     let h = host.clone();
-    on(step, "click", move |_| {
-        let mut h = h.borrow_mut();
-        h.run.step();
-        h.update_url();
-        h.dirty = true;
-    });
+    on(&embed, "click", move |_| h.borrow().share(true));
     let h = host.clone();
-    on(reset, "click", move |_| h.borrow_mut().reset());
+    on(&png, "click", move |_| h.borrow().export_png());
     let h = host.clone();
-    on(share, "click", move |_| h.borrow().share(false));
+    on(&csv, "click", move |_| h.borrow().export_csv());
     let h = host.clone();
-    on(embed, "click", move |_| h.borrow().share(true));
-    let h = host.clone();
-    on(png, "click", move |_| h.borrow().export_png());
-    let h = host.clone();
-    on(csv, "click", move |_| h.borrow().export_csv());
-    let h = host.clone();
-    let input = host.borrow().speed_input.clone();
+    let input = host.borrow().els.toolbar.speed.clone();
     on(&input.clone(), "change", move |_| {
         let mut h = h.borrow_mut();
-        let mut messages = Vec::new();
-        let pairs = [("speed".to_string(), input.value())];
-        h.speed = host_number(&pairs, "speed", (h.spec.speed, 1, MAX_SPEED), &mut messages);
-        input.set_value(&h.speed.to_string());
-        h.show_messages(&messages);
-        h.update_url();
+        h.command(Command::Speed(input.value()));
+        input.set_value(&h.session.speed.to_string());
+    });
+    wire_pointer(host);
+    wire_keys(host);
+}
+
+fn command_on(host: &Shared, target: &Element, make: impl Fn() -> Command + 'static) {
+    let h = host.clone();
+    on(target, "click", move |_| {
+        h.borrow_mut().command(make());
     });
 }
 
 /// Dragging on a panel asks the scene which parameters that point sets.
-pub(super) fn wire_pointer(host: &Shared) {
-    let canvas = host.borrow().canvas.clone();
+fn wire_pointer(host: &Shared) {
+    let canvas = host.borrow().els.canvas.clone();
     let drag = {
         let host = host.clone();
         move |e: web_sys::Event, always: bool| {
@@ -62,18 +60,21 @@ pub(super) fn wire_pointer(host: &Shared) {
             if !always && m.buttons() & 1 == 0 {
                 return;
             }
-            let mut h = host.borrow_mut();
             let dpr = window().device_pixel_ratio().max(1.0);
             let (px, py) = (m.offset_x() as f64 * dpr, m.offset_y() as f64 * dpr);
+            let mut h = host.borrow_mut();
             let hit = h
                 .layouts
                 .iter()
                 .find_map(|l| l.to_data(px, py).map(|(x, y)| (l.id, x, y)));
             if let Some((panel, x, y)) = hit {
-                let changes = h.run.drag(panel, x, y);
-                if !changes.is_empty() {
+                let out = h.command(Command::Drag {
+                    panel: panel.to_string(),
+                    x,
+                    y,
+                });
+                if out.url {
                     e.prevent_default();
-                    let _ = h.set_params(&changes);
                 }
             }
         }
@@ -84,7 +85,7 @@ pub(super) fn wire_pointer(host: &Shared) {
 }
 
 /// Space plays or pauses, "s" steps, "r" resets (not while typing).
-pub(super) fn wire_keys(host: &Shared) {
+fn wire_keys(host: &Shared) {
     let h = host.clone();
     on(&document(), "keydown", move |e| {
         if controls::is_text_entry(e.target()) {
@@ -93,19 +94,12 @@ pub(super) fn wire_keys(host: &Shared) {
         let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
             return;
         };
-        let mut h = h.borrow_mut();
-        match k.key().as_str() {
-            " " => {
-                e.prevent_default();
-                h.playing = !h.playing && h.run.divergence_message().is_none();
-                h.update_play();
-            }
-            "s" => {
-                h.run.step();
-                h.dirty = true;
-            }
-            "r" => h.reset(),
-            _ => {}
+        if k.ctrl_key() || k.meta_key() || k.alt_key() {
+            return;
+        }
+        if let Some(c) = command::from_key(&k.key()) {
+            e.prevent_default();
+            h.borrow_mut().command(c);
         }
     });
 }

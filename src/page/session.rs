@@ -1,0 +1,283 @@
+//! A scene on a page: the run, whether it plays, its speed, a shared
+//! link's steps still to replay, and the one place commands are applied.
+
+use super::command::Command;
+use super::query;
+use super::request::{host_number, SceneRequest, MAX_SPEED};
+use crate::scenes::{Params, Run, SceneSpec};
+
+pub struct Session {
+    pub run: Run,
+    pub playing: bool,
+    pub speed: u64,
+    pub embed: bool,
+    /// Steps of a shared link not replayed yet, and how many there were.
+    replay: (u64, u64),
+}
+
+/// What a command did, for the host to show.
+#[derive(Debug, Default, PartialEq)]
+pub struct Outcome {
+    /// Clamped, refused or explained values, in words.
+    pub notices: Vec<String>,
+    /// The state changed: draw again.
+    pub redraw: bool,
+    /// The URL should show the new state.
+    pub url: bool,
+    /// An embedding page asked whether we listen.
+    pub hello: bool,
+}
+
+/// What a frame did.
+#[derive(Debug, Default, PartialEq)]
+pub struct Frame {
+    pub redraw: bool,
+    pub url: bool,
+    /// Work in progress: what it is and the fraction done.
+    pub progress: Option<(String, f64)>,
+}
+
+impl Session {
+    /// The scene the request asks for; its steps are replayed in slices
+    /// by [`Session::frame`], so a long shared link shows progress instead
+    /// of a frozen page.
+    pub fn new(req: &SceneRequest) -> Session {
+        Session {
+            run: Run::new(req.spec, req.params.clone()),
+            playing: false,
+            speed: req.speed,
+            embed: req.embed,
+            replay: (req.steps, req.steps),
+        }
+    }
+
+    pub fn spec(&self) -> &'static SceneSpec {
+        self.run.spec
+    }
+
+    /// True while a shared link's steps are still being replayed.
+    pub fn replaying(&self) -> bool {
+        self.replay.0 > 0
+    }
+
+    /// Applies one command; every way of acting on a scene comes here.
+    pub fn apply(&mut self, command: Command) -> Outcome {
+        let mut out = Outcome {
+            redraw: true,
+            ..Outcome::default()
+        };
+        match command {
+            Command::Toggle => {
+                let on = !self.playing;
+                self.set_playing(on, &mut out);
+            }
+            Command::Play => self.set_playing(true, &mut out),
+            Command::Pause => self.set_playing(false, &mut out),
+            Command::Step(n) => {
+                if self.replaying() {
+                    self.replay.0 += n;
+                    self.replay.1 += n;
+                } else {
+                    self.run.advance(n);
+                }
+                out.url = true;
+            }
+            Command::Reset => {
+                self.run = Run::new(self.run.spec, self.run.params.clone());
+                self.playing = false;
+                self.replay = (0, 0);
+                out.url = true;
+            }
+            Command::Set(pairs) => self.set(&pairs, &mut out),
+            Command::Speed(raw) => {
+                let spec = (self.run.spec.speed, 1, MAX_SPEED);
+                self.speed = host_number(Some(&raw), "speed", spec, &mut out.notices);
+                out.url = true;
+            }
+            Command::Drag { panel, x, y } => {
+                let changes = self.run.drag(&panel, x, y);
+                if changes.is_empty() {
+                    out.redraw = false;
+                } else {
+                    let pairs: Vec<(String, String)> = changes
+                        .into_iter()
+                        .map(|(k, v)| (k.to_string(), v))
+                        .collect();
+                    self.set(&pairs, &mut out);
+                }
+            }
+            Command::Hello => {
+                out.hello = true;
+                out.redraw = false;
+            }
+        }
+        out
+    }
+
+    fn set_playing(&mut self, on: bool, out: &mut Outcome) {
+        if on {
+            if let Some(msg) = self.run.divergence_message() {
+                out.notices
+                    .push(format!("{msg}. Press Reset to start again."));
+                self.playing = false;
+                return;
+            }
+        }
+        self.playing = on;
+        out.url = !on;
+    }
+
+    fn set(&mut self, pairs: &[(String, String)], out: &mut Outcome) {
+        let mut params: Params = self.run.params.clone();
+        let parsed = params.apply(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
+        out.notices.extend(parsed.notes);
+        out.notices.extend(
+            parsed
+                .errors
+                .into_iter()
+                .map(|e| format!("ignored: {}", e.message)),
+        );
+        if !self.run.reconfigure(params) {
+            // A new run: a shared link's remaining steps belong to the old one.
+            self.replay = (0, 0);
+        }
+        out.url = true;
+    }
+
+    /// One animation frame: replay a slice of a shared link, or advance by
+    /// `speed` steps if playing; then a slice of background work. `clock`
+    /// gives milliseconds; a frame spends about `budget_ms` at most.
+    pub fn frame(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Frame {
+        let begin = clock();
+        let mut f = Frame::default();
+        if self.replaying() {
+            while self.replay.0 > 0 && clock() - begin < budget_ms {
+                self.replay.0 -= 1;
+                if !self.run.step() {
+                    self.replay.0 = 0;
+                }
+            }
+            let (left, total) = self.replay;
+            let done = 1.0 - left as f64 / total.max(1) as f64;
+            f.progress = Some((
+                format!(
+                    "replaying the shared link: step {} of {total}",
+                    total - left
+                ),
+                done,
+            ));
+            f.redraw = true;
+            f.url = left == 0;
+            return f;
+        }
+        if self.playing {
+            self.run.advance(self.speed);
+            f.redraw = true;
+            if self.run.divergence_message().is_some() {
+                self.playing = false;
+                f.url = true;
+            }
+        }
+        let left = budget_ms - (clock() - begin);
+        if let Some(done) = self.run.work(clock, left.max(1.0)) {
+            f.progress = Some((self.run.work_label().to_string(), done));
+            f.redraw = true;
+        }
+        f
+    }
+
+    /// The query that reproduces this state: every parameter, the steps
+    /// (those still to replay included) and the speed.
+    pub fn query(&self, embed: bool) -> String {
+        let values: Vec<(&str, String)> = self
+            .run
+            .params
+            .iter()
+            .map(|(k, v)| (k, v.to_string()))
+            .collect();
+        let mut pairs: Vec<(&str, &str)> = vec![("scene", self.run.spec.name)];
+        pairs.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
+        let steps = (self.run.steps() + self.replay.0).to_string();
+        let speed = self.speed.to_string();
+        pairs.push(("steps", &steps));
+        pairs.push(("speed", &speed));
+        if embed {
+            pairs.push(("embed", "1"));
+        }
+        query::build(pairs)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::page::request::{parse, Request};
+
+    fn session(q: &str) -> Session {
+        match parse(q) {
+            Request::Scene(s) => Session::new(&s),
+            other => panic!("{q}: {other:?}"),
+        }
+    }
+
+    /// A clock that moves 1 ms per reading.
+    fn ticking() -> impl Fn() -> f64 {
+        let t = std::cell::Cell::new(0.0);
+        move || {
+            t.set(t.get() + 1.0);
+            t.get()
+        }
+    }
+
+    #[test]
+    fn a_long_shared_link_is_replayed_in_slices_with_progress() {
+        let mut s = session("?scene=stability&steps=500");
+        assert_eq!(s.run.steps(), 0);
+        assert!(s.query(false).contains("steps=500"));
+        let clock = ticking();
+        let f = s.frame(&clock, 50.0);
+        assert!(
+            s.run.steps() > 0 && s.run.steps() < 500,
+            "{}",
+            s.run.steps()
+        );
+        let (label, done) = f.progress.expect("progress while replaying");
+        assert!(
+            label.contains("of 500") && done > 0.0 && done < 1.0,
+            "{label} {done}"
+        );
+        while s.replaying() {
+            s.frame(&clock, 50.0);
+        }
+        assert_eq!(s.run.steps(), 500);
+        assert!(s.query(false).contains("steps=500"));
+    }
+
+    #[test]
+    fn every_command_path_updates_the_url() {
+        let mut s = session("?scene=stability");
+        assert!(s.apply(Command::Step(1)).url);
+        assert!(s.query(false).contains("steps=1"));
+        let out = s.apply(Command::Set(vec![("dt".into(), "1e9".into())]));
+        assert!(out.url && out.notices[0].contains("set to 10"), "{out:?}");
+        assert!(s.query(false).contains("dt=10"));
+        let out = s.apply(Command::Speed("abc".into()));
+        assert!(out.notices[0].contains("speed: 'abc'"), "{out:?}");
+    }
+
+    #[test]
+    fn a_diverged_run_does_not_play_and_says_reset() {
+        let mut s = session("?scene=stability&scheme=euler&dt=3&alpha_re=-1&alpha_im=0");
+        s.apply(Command::Step(20_000));
+        assert!(
+            s.run.divergence_message().is_some(),
+            "expected a divergence"
+        );
+        let out = s.apply(Command::Toggle);
+        assert!(!s.playing);
+        assert!(out.notices[0].contains("Press Reset"), "{out:?}");
+        s.apply(Command::Reset);
+        assert_eq!(s.run.steps(), 0);
+        assert!(s.run.divergence_message().is_none());
+    }
+}

@@ -1,0 +1,382 @@
+//! A panel's frame: its title, the plotting area left after the tick
+//! labels, axis labels, legend and colour bar have taken what they need
+//! (measured, not guessed), and the axes drawn around it.
+
+use super::text::{Anchor, Drawn, Painter, Rect, Role};
+use super::ticks::{ticks, Tick};
+use super::{Axis, Panel};
+use plotters::prelude::*;
+
+/// Font sizes in CSS pixels, chosen from the panel's size.
+#[derive(Clone, Copy, Debug)]
+pub struct Sizes {
+    pub title: f64,
+    pub tick: f64,
+    pub label: f64,
+    pub legend: f64,
+    pub note: f64,
+    /// The smallest any text may get.
+    pub min: f64,
+}
+
+impl Sizes {
+    /// Fonts for a panel `w` x `h` CSS pixels: 10 to 13.5 px for the body.
+    pub fn for_panel(w: f64, h: f64) -> Sizes {
+        let base = (w / 34.0).min(h / 17.0).clamp(10.0, 13.5);
+        Sizes {
+            title: base + 1.0,
+            tick: (base - 1.0).max(9.5),
+            label: base,
+            legend: (base - 1.0).max(9.5),
+            note: base - 0.5,
+            min: 9.0,
+        }
+    }
+}
+
+/// Room kept free beside the plot, in canvas pixels.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Reserve {
+    pub right: f64,
+    pub below: f64,
+}
+
+/// Maps data to canvas pixels inside a plotting area.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    pub plot: Rect,
+    pub x: (f64, f64),
+    pub y: (f64, f64),
+}
+
+impl Transform {
+    pub fn map(&self, (x, y): (f64, f64)) -> (f64, f64) {
+        let fx = (x - self.x.0) / (self.x.1 - self.x.0);
+        let fy = (y - self.y.0) / (self.y.1 - self.y.0);
+        (
+            self.plot.x0 + fx * self.plot.width(),
+            self.plot.y1 - fy * self.plot.height(),
+        )
+    }
+}
+
+/// Everything placed around a plot.
+pub struct Frame {
+    pub to_px: Transform,
+    pub title: (f64, Vec<String>),
+    pub x_ticks: Vec<Tick>,
+    pub y_ticks: Vec<Tick>,
+    /// Where the x-axis label's line ends (the bottom of the axis block).
+    pub axis_bottom: f64,
+}
+
+/// Pixel sizes of the pieces, for one panel.
+struct Metrics {
+    pad: f64,
+    tick_len: f64,
+    tick_line: f64,
+    label_line: f64,
+}
+
+/// A range that is finite and not empty: a constant or broken axis still
+/// gets a span to draw.
+pub fn sane(lo: f64, hi: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+    let scale = lo.abs().max(hi.abs());
+    if hi - lo > 1e-12 * scale.max(1e-300) {
+        (lo, hi)
+    } else if scale == 0.0 {
+        (-1.0, 1.0)
+    } else {
+        (lo - 0.1 * scale, hi + 0.1 * scale)
+    }
+}
+
+/// Lays out the title, the axes and the plotting area of `panel` in `outer`.
+pub fn frame<DB: DrawingBackend>(
+    p: &Painter<DB>,
+    panel: &Panel,
+    outer: Rect,
+    sizes: &Sizes,
+    reserve: Reserve,
+) -> Frame {
+    let m = Metrics {
+        pad: p.px(6.0),
+        tick_len: p.px(4.0),
+        tick_line: p.line_height(sizes.tick),
+        label_line: p.line_height(sizes.label),
+    };
+    let title = p.fit(
+        &panel.title,
+        sizes.title,
+        sizes.min,
+        outer.width() - 2.0 * m.pad,
+        2,
+    );
+    let title_h = if panel.title.is_empty() {
+        0.0
+    } else {
+        title.1.len() as f64 * p.line_height(title.0) + p.px(4.0)
+    };
+    let top = outer.y0 + m.pad + title_h;
+    let (mut x, mut y) = (
+        sane(panel.x.min, panel.x.max),
+        sane(panel.y.min, panel.y.max),
+    );
+    if !panel.mesh {
+        let plot = Rect::new(
+            outer.x0 + m.pad,
+            top,
+            outer.x1 - m.pad - reserve.right,
+            outer.y1 - m.pad - reserve.below,
+        );
+        if panel.equal_aspect {
+            (x, y) = equalise(x, y, plot.width(), plot.height());
+        }
+        let to_px = Transform { plot, x, y };
+        return Frame {
+            to_px,
+            title,
+            x_ticks: Vec::new(),
+            y_ticks: Vec::new(),
+            axis_bottom: plot.y1,
+        };
+    }
+    // The top y label is centred on the plot's top edge: half of it sits above.
+    let top = top + 0.5 * m.tick_line;
+    let x_block = m.tick_len + m.tick_line + label_h(&panel.x, m.label_line, p.px(3.0));
+    let bottom = outer.y1 - m.pad - reserve.below - x_block;
+    let y_label_w = label_h(&panel.y, m.label_line, p.px(3.0));
+    let tick_extent_y = |l: &str| p.measure(l, sizes.tick).1;
+    let tick_extent_x = |l: &str| p.measure(l, sizes.tick).0;
+    let gap = p.px(6.0);
+    let mut left = outer.x0 + m.pad + y_label_w + m.tick_len + p.px(30.0);
+    let mut right = outer.x1 - m.pad - reserve.right;
+    let mut y_ticks = Vec::new();
+    let mut x_ticks = Vec::new();
+    // Two rounds: the y labels' width sets the plot's width, which (with
+    // an equal aspect) sets the y range, which sets the y labels.
+    for _ in 0..4 {
+        if panel.equal_aspect {
+            (x, y) = equalise(
+                sane(panel.x.min, panel.x.max),
+                sane(panel.y.min, panel.y.max),
+                right - left,
+                bottom - top,
+            );
+        }
+        y_ticks = ticks(
+            y.0,
+            y.1,
+            bottom - top,
+            panel.y.log10,
+            gap * 0.5,
+            &tick_extent_y,
+        );
+        let widest = y_ticks
+            .iter()
+            .map(|t| p.measure(&t.label, sizes.tick).0)
+            .fold(0.0, f64::max);
+        x_ticks = ticks(x.0, x.1, right - left, panel.x.log10, gap, &tick_extent_x);
+        // The last x label is centred on its tick: keep it inside the panel.
+        let overhang = x_ticks.last().map_or(0.0, |t| {
+            let at = left + (t.value - x.0) / (x.1 - x.0) * (right - left);
+            let limit = outer.x1 - 0.5 * m.pad - reserve.right;
+            (at + 0.5 * p.measure(&t.label, sizes.tick).0 - limit).max(0.0)
+        });
+        let new_left = outer.x0 + m.pad + y_label_w + m.tick_len + p.px(3.0) + widest;
+        let new_right = right - overhang;
+        if (new_left - left).abs() < 0.5 && (new_right - right).abs() < 0.5 {
+            break;
+        }
+        left = new_left;
+        right = new_right;
+    }
+    let plot = Rect::new(left, top, right.max(left + 1.0), bottom.max(top + 1.0));
+    Frame {
+        to_px: Transform { plot, x, y },
+        title,
+        x_ticks,
+        y_ticks,
+        axis_bottom: outer.y1 - m.pad - reserve.below,
+    }
+}
+
+/// The room an axis label takes: its line and a gap of `gap` pixels.
+fn label_h(axis: &Axis, line: f64, gap: f64) -> f64 {
+    if axis.label.is_empty() {
+        0.0
+    } else {
+        line + gap
+    }
+}
+
+/// Widens one range so a data unit spans the same pixels on both axes.
+fn equalise(x: (f64, f64), y: (f64, f64), w: f64, h: f64) -> ((f64, f64), (f64, f64)) {
+    let (xr, yr) = (x.1 - x.0, y.1 - y.0);
+    let per_unit = (w / xr).min(h / yr);
+    let (nx, ny) = (w / per_unit, h / per_unit);
+    let (cx, cy) = (0.5 * (x.0 + x.1), 0.5 * (y.0 + y.1));
+    (
+        (cx - nx / 2.0, cx + nx / 2.0),
+        (cy - ny / 2.0, cy + ny / 2.0),
+    )
+}
+
+/// The title, centred over the panel.
+pub fn draw_title<DB: DrawingBackend>(
+    p: &mut Painter<DB>,
+    panel: &Panel,
+    outer: Rect,
+    f: &Frame,
+) -> Drawn {
+    let (size, lines) = &f.title;
+    let line = p.line_height(*size);
+    let mut y = outer.y0 + p.px(6.0);
+    for l in lines.iter().filter(|l| !l.is_empty()) {
+        let at = ((outer.x0 + outer.x1) / 2.0, y);
+        p.text(
+            panel.id,
+            Role::Title,
+            l,
+            at,
+            Anchor::CENTRE_TOP,
+            *size,
+            BLACK.to_rgba(),
+            false,
+        )?;
+        y += line;
+    }
+    Ok(())
+}
+
+/// Grid lines at the ticks, drawn under the data.
+pub fn draw_grid<DB: DrawingBackend>(p: &mut Painter<DB>, f: &Frame) -> Drawn {
+    let r = f.to_px.plot;
+    let style = RGBColor(232, 232, 232).stroke_width(p.px(1.0).round().max(1.0) as u32);
+    for t in &f.x_ticks {
+        let (x, _) = f.to_px.map((t.value, f.to_px.y.0));
+        p.area
+            .draw(&PathElement::new(
+                vec![(x as i32, r.y0 as i32), (x as i32, r.y1 as i32)],
+                style,
+            ))
+            .map_err(|e| e.to_string())?;
+    }
+    for t in &f.y_ticks {
+        let (_, y) = f.to_px.map((f.to_px.x.0, t.value));
+        p.area
+            .draw(&PathElement::new(
+                vec![(r.x0 as i32, y as i32), (r.x1 as i32, y as i32)],
+                style,
+            ))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// The plot's border, tick marks, tick labels and axis labels.
+pub fn draw_axes<DB: DrawingBackend>(
+    p: &mut Painter<DB>,
+    panel: &Panel,
+    f: &Frame,
+    sizes: &Sizes,
+) -> Drawn {
+    let r = f.to_px.plot;
+    let ink = RGBColor(90, 90, 90);
+    let corners = [(r.x0 as i32, r.y0 as i32), (r.x1 as i32, r.y1 as i32)];
+    p.area
+        .draw(&Rectangle::new(corners, ink))
+        .map_err(|e| e.to_string())?;
+    let (tick_len, color) = (p.px(4.0), BLACK.to_rgba());
+    // The lowest y label and the first x label meet at the corner: where
+    // they would overlap, the x label gives way (its tick stays).
+    let lowest_y = f.y_ticks.first().map(|t| {
+        let (_, y) = f.to_px.map((f.to_px.x.0, t.value));
+        let size = p.measure(&t.label, sizes.tick);
+        Anchor::RIGHT_MIDDLE.place((r.x0 - tick_len - p.px(2.0), y), size)
+    });
+    for (k, t) in f.x_ticks.iter().enumerate() {
+        let (x, _) = f.to_px.map((t.value, f.to_px.y.0));
+        let mark = vec![
+            (x as i32, r.y1 as i32),
+            (x as i32, (r.y1 + tick_len) as i32),
+        ];
+        p.area
+            .draw(&PathElement::new(mark, ink))
+            .map_err(|e| e.to_string())?;
+        let at = (x, r.y1 + tick_len + p.px(1.0));
+        let own = Anchor::CENTRE_TOP.place(at, p.measure(&t.label, sizes.tick));
+        if k == 0 && lowest_y.is_some_and(|y| y.overlaps(&own, 1.0)) {
+            continue;
+        }
+        p.text(
+            panel.id,
+            Role::Tick,
+            &t.label,
+            at,
+            Anchor::CENTRE_TOP,
+            sizes.tick,
+            color,
+            false,
+        )?;
+    }
+    for t in &f.y_ticks {
+        let (_, y) = f.to_px.map((f.to_px.x.0, t.value));
+        let mark = vec![
+            ((r.x0 - tick_len) as i32, y as i32),
+            (r.x0 as i32, y as i32),
+        ];
+        p.area
+            .draw(&PathElement::new(mark, ink))
+            .map_err(|e| e.to_string())?;
+        p.text(
+            panel.id,
+            Role::Tick,
+            &t.label,
+            (r.x0 - tick_len - p.px(2.0), y),
+            Anchor::RIGHT_MIDDLE,
+            sizes.tick,
+            color,
+            false,
+        )?;
+    }
+    if !panel.x.label.is_empty() {
+        let at = (
+            (r.x0 + r.x1) / 2.0,
+            f.axis_bottom - p.line_height(sizes.label),
+        );
+        p.text(
+            panel.id,
+            Role::AxisLabel,
+            &panel.x.label,
+            at,
+            Anchor::CENTRE_TOP,
+            sizes.label,
+            color,
+            false,
+        )?;
+    }
+    if !panel.y.label.is_empty() {
+        let widest = f
+            .y_ticks
+            .iter()
+            .map(|t| p.measure(&t.label, sizes.tick).0)
+            .fold(0.0, f64::max);
+        let x = r.x0 - tick_len - p.px(4.0) - widest - p.line_height(sizes.label) / 2.0;
+        p.text(
+            panel.id,
+            Role::AxisLabel,
+            &panel.y.label,
+            (x, (r.y0 + r.y1) / 2.0),
+            Anchor::CENTRE,
+            sizes.label,
+            color,
+            true,
+        )?;
+    }
+    Ok(())
+}

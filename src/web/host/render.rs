@@ -1,0 +1,97 @@
+//! Drawing the figure at the canvas's size, the progress bar and the
+//! divergence banner. The last drawing's boxes are kept for the layout
+//! checks of the browser tests (`layout_report`).
+
+use super::Host;
+use crate::render::chart::{self, Drawing};
+use crate::web::canvas::MeasuredCanvas;
+use crate::web::dom::{attr, show, window};
+use plotters::prelude::IntoDrawingArea;
+use std::cell::RefCell;
+
+thread_local! {
+    /// What the last drawing placed, for [`layout_report`].
+    static LAST: RefCell<Drawing> = RefCell::new(Drawing::default());
+}
+
+/// The last drawing's panels and text boxes, and the layout problems the
+/// checks find in them, as JSON (for the browser tests).
+pub fn layout_report() -> String {
+    LAST.with(|d| {
+        let d = d.borrow();
+        serde_json::json!({ "drawing": *d, "problems": crate::render::boxes::check(&d) })
+            .to_string()
+    })
+}
+
+impl Host {
+    pub(super) fn render(&mut self) {
+        let fig = self.session.run.figure();
+        let dpr = window().device_pixel_ratio().max(1.0);
+        let css_w = self
+            .els
+            .canvas
+            .parent_element()
+            .map_or(900, |p| p.client_width())
+            .clamp(280, 1400) as f64;
+        let css_h = chart::height_for(&fig, css_w).round();
+        let (w, h) = ((css_w * dpr).round() as u32, (css_h * dpr).round() as u32);
+        let canvas = &self.els.canvas;
+        if canvas.width() != w || canvas.height() != h {
+            canvas.set_width(w);
+            canvas.set_height(h);
+            let style = canvas.style();
+            let _ = style.set_property("width", &format!("{css_w}px"));
+            let _ = style.set_property("height", &format!("{css_h}px"));
+        }
+        if let Some(backend) = MeasuredCanvas::new(canvas, &self.text_sizes) {
+            let root = backend.into_drawing_area();
+            match chart::draw(&root, &fig, dpr) {
+                Ok(drawing) => {
+                    self.layouts = drawing.layouts.clone();
+                    LAST.with(|l| *l.borrow_mut() = drawing);
+                }
+                Err(e) => self.show_notices(&[format!("drawing failed: {e}")]),
+            }
+            let _ = root.present();
+        }
+        self.render_readouts();
+        match self.session.run.divergence_message() {
+            Some(msg) => {
+                self.els.status_text.set_text_content(Some(&msg));
+                show(&self.els.status, true);
+            }
+            None => show(&self.els.status, false),
+        }
+        attr(canvas, "data-steps", &self.session.run.steps().to_string());
+        attr(canvas, "data-step-ms", &format!("{:.2}", self.costs.0));
+        attr(canvas, "data-render-ms", &format!("{:.2}", self.costs.1));
+    }
+
+    /// The progress bar: what runs and how far it is, or idle. The bar
+    /// keeps its place when idle (no layout jump), only its text goes.
+    pub(super) fn show_progress(&self, progress: Option<&(String, f64)>) {
+        let bar = &self.els.progress;
+        match progress {
+            Some((what, done)) => {
+                let pct = format!("{:.0}", 100.0 * done);
+                attr(bar, "aria-valuenow", &pct);
+                let _ = bar.remove_attribute("data-idle");
+                if let Some(fill) = bar.first_element_child() {
+                    attr(&fill, "style", &format!("width: {pct}%"));
+                }
+                if let Some(label) = bar.last_element_child() {
+                    label.set_text_content(Some(&format!("{what}: {pct}%")));
+                }
+            }
+            None if !bar.has_attribute("data-idle") => {
+                attr(bar, "data-idle", "");
+                attr(bar, "aria-valuenow", "100");
+                if let Some(label) = bar.last_element_child() {
+                    label.set_text_content(Some(""));
+                }
+            }
+            None => {}
+        }
+    }
+}
