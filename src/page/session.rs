@@ -13,6 +13,8 @@ pub struct Session {
     pub embed: bool,
     /// Steps of a shared link not replayed yet, and how many there were.
     replay: (u64, u64),
+    /// Background work was under way at the last frame.
+    working: bool,
 }
 
 /// What a command did, for the host to show.
@@ -48,6 +50,7 @@ impl Session {
             speed: req.speed,
             embed: req.embed,
             replay: (req.steps, req.steps),
+            working: false,
         }
     }
 
@@ -179,10 +182,13 @@ impl Session {
             }
         }
         let left = budget_ms - (clock() - begin);
-        if let Some(done) = self.run.work(clock, left.max(1.0)) {
+        let work = self.run.work(clock, left.max(1.0));
+        if let Some(done) = work {
             f.progress = Some((self.run.work_label().to_string(), done));
-            f.redraw = true;
         }
+        // Draw while work runs, and once more when it has finished.
+        f.redraw |= work.is_some() || self.working;
+        self.working = work.is_some();
         f
     }
 
@@ -251,6 +257,22 @@ mod tests {
         }
         assert_eq!(s.run.steps(), 500);
         assert!(s.query(false).contains("steps=500"));
+    }
+
+    #[test]
+    fn the_frame_after_background_work_ends_draws_the_result() {
+        let mut s = session("?scene=roundoff&t_final=0.3");
+        let clock = ticking();
+        let mut last = s.frame(&clock, 50.0);
+        assert!(
+            last.progress.is_some(),
+            "the U-curve sweep runs in the background"
+        );
+        while last.progress.is_some() {
+            last = s.frame(&clock, 50.0);
+        }
+        assert!(last.redraw, "the finished sweep is drawn");
+        assert!(!s.frame(&clock, 50.0).redraw, "then nothing changes");
     }
 
     #[test]

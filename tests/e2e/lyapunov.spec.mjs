@@ -55,8 +55,10 @@ test('an unperturbed twin stays identical and the reversal experiment completes'
   const { page, errors } = watched;
   await page.goto('./?scene=lyapunov&atoms=216&twin=identical&reversal=on&reversal_t=4&steps=300');
   await sceneReady(page);
-  await expect(page.locator('#progress')).toContainText('running the reversal experiment');
+  // The shared link's 300 steps are replayed in slices, with progress, then the experiment runs.
+  await expect(page.locator('#progress')).toContainText('replaying the shared link');
   await expect(page.locator('#obs-steps')).toHaveText('300', { timeout: 60_000 });
+  await expect(page.locator('#progress')).toContainText('running the reversal experiment', { timeout: 30_000 });
   await expect(page.locator('#obs-identical')).toHaveText('1');
   await expect(page.locator('#obs-separation')).toHaveText('0');
   // T = 0.125 sqrt(2)^k up to 4: eleven runs there and back.

@@ -60,9 +60,15 @@ test('playing an unstable z stops with "diverged at step k"', async ({ watched }
   await expect(status).toBeVisible({ timeout: 20_000 });
   await expect(status).toContainText(/diverged at step \d+: explicit Euler: \|x_n\| = .* exceeds 1e100/);
   await expect(page.locator('#play')).toHaveText('Play');
-  const steps = Number(await page.locator('#obs-steps').innerText());
-  await page.locator('#step').click();
-  expect(Number(await page.locator('#obs-steps').innerText())).toBe(steps);
+  // A diverged run no longer moves: Play and Step say so, the banner's Reset starts over.
+  await expect(page.locator('#step')).toBeDisabled();
+  await expect(page.locator('#play')).toHaveAttribute('title', /press Reset/);
+  await page.keyboard.press('Space');
+  await expect(page.locator('#notices')).toContainText('Press Reset to start again');
+  await status.locator('button', { hasText: 'Reset' }).click();
+  await expect(status).toBeHidden();
+  await expect(page.locator('#obs-steps')).toHaveText('0');
+  await expect(page.locator('#step')).toBeEnabled();
   expect(errors).toEqual([]);
 });
 
