@@ -7,20 +7,74 @@
 //   });
 //   lab.set({ dt: 0.25, scheme: ['rk4', 'ab3'] });   // as in the URL
 //   lab.play(); lab.pause(); lab.reset(); lab.step(10);
+//   lab.ready.then(() => console.log('the scene listens'));
 //
-// Messages the scene cannot take come back through onError (default: the
-// console), clamped or ignored values through onNotes. The protocol is in
-// src/web/messages.rs.
+// Commands given before the scene inside the frame listens are queued and
+// sent, in order, once it says it is ready (it answers a "hello" that this
+// helper repeats until then); if it never does within `timeoutMs` (20 s),
+// the undelivered commands are reported through onError, never dropped
+// silently. Messages the scene cannot take come back through onError
+// (default: the console), clamped or ignored values through onNotes. The
+// protocol is in src/page/command.rs.
 (function (global) {
   function attach(iframe, onState, onError, onNotes) {
-    const send = (message) => iframe.contentWindow.postMessage(Object.assign({ target: 'particle-lab' }, message), '*');
+    const opts = typeof onState === 'object' && onState !== null
+      ? onState
+      : { onState, onError, onNotes };
+    const report = opts.onError || console.error;
+    const timeoutMs = opts.timeoutMs || 20000;
+    const queue = [];
+    let isReady = false;
+    let resolveReady;
+    let rejectReady;
+    const ready = new Promise((resolve, reject) => { resolveReady = resolve; rejectReady = reject; });
+    ready.catch(() => {}); // reported through onError; a page need not handle it
+
+    const post = (message) => {
+      const target = iframe.contentWindow;
+      if (target) target.postMessage(Object.assign({ target: 'particle-lab' }, message), '*');
+    };
+    const send = (message) => {
+      if (isReady) post(message);
+      else queue.push(message);
+    };
+    const becomeReady = (scene) => {
+      if (isReady) return;
+      isReady = true;
+      clearInterval(hello);
+      clearTimeout(giveUp);
+      while (queue.length) post(queue.shift());
+      if (opts.onReady) opts.onReady(scene);
+      resolveReady(scene);
+    };
+
     window.addEventListener('message', (e) => {
       if (e.source !== iframe.contentWindow || !e.data || e.data.source !== 'particle-lab') return;
-      if (e.data.type === 'state' && onState) onState(e.data);
-      else if (e.data.type === 'error') (onError || console.error)(e.data.message);
-      else if (e.data.type === 'notes') (onNotes || console.info)(e.data.notes);
+      const d = e.data;
+      if (d.type === 'ready') becomeReady(d.scene);
+      else if (d.type === 'state') {
+        becomeReady(d.scene); // a state means it listens, even if "ready" was missed
+        if (opts.onState) opts.onState(d);
+      } else if (d.type === 'error') report(d.message);
+      else if (d.type === 'notes') (opts.onNotes || console.info)(d.notes);
     });
+    // The scene may have said "ready" before this page listened: ask again
+    // until it answers (each hello is answered with "ready").
+    const hello = setInterval(() => post({ type: 'hello' }), 250);
+    iframe.addEventListener('load', () => post({ type: 'hello' }));
+    post({ type: 'hello' });
+    const giveUp = setTimeout(() => {
+      if (isReady) return;
+      clearInterval(hello);
+      const lost = queue.splice(0).map((m) => m.type);
+      const why = `particle-lab: the scene in the frame did not answer within ${timeoutMs} ms` +
+        (lost.length ? `; not delivered: ${lost.join(', ')}` : '');
+      report(why);
+      rejectReady(new Error(why));
+    }, timeoutMs);
+
     return {
+      ready,
       set: (params) => send({ type: 'set', params }),
       play: () => send({ type: 'play' }),
       pause: () => send({ type: 'pause' }),

@@ -41,3 +41,42 @@ test('an embedding page drives the scene and reads its state by postMessage', as
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);
 });
+
+test("the README's example works: commands given before the frame has loaded are queued, not lost", async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./');
+  // attach, set and play in the same script that creates the frame, as the README does.
+  await page.setContent(`<!doctype html><link rel="icon" href="data:,">
+    <iframe id="lab" src="/?scene=stability&embed=1" width="960" height="640" title="lab"></iframe>
+    <script src="/embed.js"></script>
+    <script>
+      window.states = []; window.problems = [];
+      const lab = ParticleLab.attach(document.getElementById('lab'),
+        (s) => states.push(s), (e) => problems.push(e), (n) => problems.push(n.join('; ')));
+      lab.set({ dt: 0.25, scheme: 'position_verlet' });
+      lab.step(3);
+      lab.ready.then((scene) => { window.readyScene = scene; });
+    </script>`);
+  await expect.poll(() => page.evaluate(() => window.readyScene)).toBe('stability');
+  await expect.poll(() => page.evaluate(() => window.states.at(-1)?.steps)).toBe(3);
+  const last = await page.evaluate(() => window.states.at(-1));
+  expect(last.params.dt).toBe(0.25);
+  const problems = await page.evaluate(() => window.problems.join(' | '));
+  expect(problems).toContain("'position_verlet' is not an option");
+  expect(errors).toEqual([]);
+});
+
+test('a frame that never answers gets the undelivered commands reported', async ({ watched }) => {
+  const { page } = watched;
+  await page.goto('./');
+  await page.setContent(`<!doctype html><link rel="icon" href="data:,">
+    <iframe id="lab" srcdoc="<p>not a scene</p>" title="lab"></iframe>
+    <script src="/embed.js"></script>
+    <script>
+      window.problems = [];
+      const lab = ParticleLab.attach(document.getElementById('lab'), { onError: (e) => problems.push(e), timeoutMs: 1500 });
+      lab.play();
+      lab.step(2);
+    </script>`);
+  await expect.poll(() => page.evaluate(() => window.problems.join(' | '))).toContain('not delivered: play, step');
+});
