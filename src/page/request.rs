@@ -6,7 +6,7 @@ use super::query;
 use crate::scenes::{find, names, Params, SceneSpec};
 
 /// Keys the page owns; everything else is a scene parameter.
-pub const HOST_KEYS: [&str; 4] = ["scene", "embed", "steps", "speed"];
+pub const HOST_KEYS: [&str; 6] = ["scene", "embed", "steps", "speed", "controls", "origin"];
 /// A URL may ask for this many steps at the most (replayed on load).
 pub const MAX_REPLAY: u64 = 1_000_000;
 pub const MAX_SPEED: u64 = 1000;
@@ -32,6 +32,13 @@ pub struct SceneRequest {
     pub steps: u64,
     pub speed: u64,
     pub embed: bool,
+    /// `controls=a,b`: only these parameters' controls are shown (an
+    /// instructor's one question); None shows them all.
+    pub controls: Option<Vec<&'static str>>,
+    /// `origin=https://a,https://b`: the embedding pages whose commands
+    /// are obeyed; empty obeys any (the messages can only do what the
+    /// page's own controls do).
+    pub origins: Vec<String>,
     /// Clamped and refused values, in words.
     pub notices: Vec<String>,
 }
@@ -83,14 +90,53 @@ pub fn parse(search: &str) -> Request {
         (spec.speed, 1, MAX_SPEED),
         &mut notices,
     );
+    let controls = last("controls").map(|raw| control_list(spec, raw, &mut notices));
+    let origins = last("origin").map_or_else(Vec::new, |raw| {
+        raw.split(',')
+            .map(str::trim)
+            .filter(|o| !o.is_empty())
+            .map(str::to_string)
+            .collect()
+    });
     Request::Scene(SceneRequest {
         spec,
         params,
         steps,
         speed,
         embed: last("embed") == Some("1"),
+        controls,
+        origins,
         notices,
     })
+}
+
+/// The parameters named in `controls=`, in the scene's order; unknown
+/// names are noted and left out.
+fn control_list(
+    spec: &'static SceneSpec,
+    raw: &str,
+    notices: &mut Vec<String>,
+) -> Vec<&'static str> {
+    let asked: Vec<&str> = raw
+        .split(',')
+        .map(str::trim)
+        .filter(|n| !n.is_empty())
+        .collect();
+    for name in asked
+        .iter()
+        .filter(|n| !spec.params.iter().any(|p| p.name == **n))
+    {
+        let known: Vec<&str> = spec.params.iter().map(|p| p.name).collect();
+        notices.push(format!(
+            "ignored: controls: unknown parameter '{name}'; known: {}",
+            known.join(", ")
+        ));
+    }
+    spec.params
+        .iter()
+        .map(|p| p.name)
+        .filter(|n| asked.contains(n))
+        .collect()
 }
 
 /// An integer page setting (steps, speed): `default` when absent, clamped
@@ -154,6 +200,27 @@ mod tests {
         assert!(all.contains("speed: 'x' is not a number"), "{all}");
         assert_eq!(s.steps, 0);
         assert_eq!(s.speed, s.spec.speed);
+    }
+
+    #[test]
+    fn an_embed_can_show_only_some_controls_and_trust_some_origins() {
+        let s = scene(
+            "?scene=stability&embed=1&controls=dt,nope,scheme&origin=https://a.edu,https://b.org",
+        );
+        // In the scene's order, whatever the URL's.
+        assert_eq!(s.controls, Some(vec!["scheme", "dt"]));
+        assert!(
+            s.notices
+                .iter()
+                .any(|n| n.contains("controls: unknown parameter 'nope'")),
+            "{:?}",
+            s.notices
+        );
+        assert_eq!(s.origins, ["https://a.edu", "https://b.org"]);
+        assert!(s
+            .params
+            .iter()
+            .all(|(k, _)| k != "controls" && k != "origin"));
     }
 
     #[test]

@@ -11,6 +11,9 @@ pub struct Session {
     pub playing: bool,
     pub speed: u64,
     pub embed: bool,
+    /// The embed's control list and trusted origins, kept for its links.
+    pub controls: Option<Vec<&'static str>>,
+    pub origins: Vec<String>,
     /// Steps of a shared link not replayed yet, and how many there were.
     replay: (u64, u64),
     /// Background work was under way at the last frame.
@@ -49,6 +52,8 @@ impl Session {
             playing: false,
             speed: req.speed,
             embed: req.embed,
+            controls: req.controls.clone(),
+            origins: req.origins.clone(),
             replay: (req.steps, req.steps),
             working: false,
         }
@@ -207,8 +212,16 @@ impl Session {
         let speed = self.speed.to_string();
         pairs.push(("steps", &steps));
         pairs.push(("speed", &speed));
+        let controls = self.controls.as_ref().map(|c| c.join(","));
+        let origins = self.origins.join(",");
         if embed {
             pairs.push(("embed", "1"));
+            if let Some(c) = &controls {
+                pairs.push(("controls", c));
+            }
+            if !origins.is_empty() {
+                pairs.push(("origin", &origins));
+            }
         }
         query::build(pairs)
     }

@@ -1,6 +1,6 @@
 // A course page embeds a scene in an iframe and drives it with www/embed.js
 // (postMessage): steps, parameters, play/pause, errors named.
-import { test, expect } from './fixtures.mjs';
+import { test, expect, sceneReady } from './fixtures.mjs';
 
 test('an embedding page drives the scene and reads its state by postMessage', async ({ watched }) => {
   const { page, errors, outside } = watched;
@@ -79,4 +79,68 @@ test('a frame that never answers gets the undelivered commands reported', async 
       lab.step(2);
     </script>`);
   await expect.poll(() => page.evaluate(() => window.problems.join(' | '))).toContain('not delivered: play, step');
+});
+
+test('embed=1 is chrome-less: the figure and a compact bar fill a 960 x 640 frame', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 960, height: 640 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto('./?scene=lyapunov&embed=1');
+  await sceneReady(page);
+  // Nothing scrolls: the whole scene is on the first screen.
+  const height = await page.evaluate(() => document.documentElement.scrollHeight);
+  expect(height).toBeLessThanOrEqual(640);
+  const canvas = await page.locator('canvas#figure').boundingBox();
+  expect(canvas.width).toBeGreaterThan(900);
+  await expect(page.locator('#readouts')).toBeHidden();
+  await expect(page.locator('#parameters')).toBeHidden();
+  await page.locator('#show-readouts').click();
+  await expect(page.locator('#readouts')).toBeVisible();
+  await expect(page.locator('#show-readouts')).toHaveAttribute('aria-expanded', 'true');
+  await expect(page.locator('#open-full')).toHaveAttribute('href', /scene=lyapunov/);
+  expect(errors).toEqual([]);
+  await context.close();
+});
+
+test('controls= poses one question: only those parameters are shown', async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./?scene=stability&embed=1&controls=dt,scheme,bogus');
+  await sceneReady(page);
+  await expect(page.locator('#parameters .control')).toHaveCount(2);
+  await expect(page.locator('#param-dt')).toBeVisible();
+  await expect(page.locator('#param-alpha_re')).toHaveCount(0);
+  await expect(page.locator('#notices')).toContainText("controls: unknown parameter 'bogus'");
+  await page.locator('#param-dt').fill('0.25');
+  await page.locator('#param-dt').press('Enter');
+  await expect.poll(() => new URL(page.url()).searchParams.get('controls')).toBe('scheme,dt');
+  expect(errors).toEqual([]);
+});
+
+test('inside a frame: fullscreen only where allowed, Share and Embed never throw', async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./');
+  // Another origin (localhost is not 127.0.0.1), as a course site would be.
+  const other = new URL(page.url()).href.replace('127.0.0.1', 'localhost');
+  await page.setContent(`<!doctype html><link rel="icon" href="data:,">
+    <iframe id="plain" src="${other}?scene=stability&embed=1" width="960" height="640" title="plain"></iframe>
+    <iframe id="allowed" src="${other}?scene=stability&embed=1" width="960" height="640" title="allowed" allowfullscreen></iframe>`);
+  const plain = page.frameLocator('#plain');
+  const allowed = page.frameLocator('#allowed');
+  await plain.locator('canvas#figure[data-steps]').waitFor();
+  await allowed.locator('canvas#figure[data-steps]').waitFor();
+  await expect(plain.locator('#fullscreen')).toBeDisabled();
+  await expect(plain.locator('#fullscreen')).toHaveAttribute('title', /allowfullscreen/);
+  await expect(allowed.locator('#fullscreen')).toBeEnabled();
+  // Share is not on the compact bar of an embed; on a full page in a frame it must not throw.
+  await page.setContent(`<!doctype html><link rel="icon" href="data:,">
+    <iframe id="full" src="${other}?scene=stability" width="1200" height="800" title="full"></iframe>`);
+  const full = page.frameLocator('#full');
+  await full.locator('canvas#figure[data-steps]').waitFor();
+  await full.locator('#share').click();
+  await expect(full.locator('#share-link')).toHaveValue(/scene=stability/);
+  await full.locator('#embed').click();
+  await expect(full.locator('#embed-code')).toHaveValue(/allowfullscreen/);
+  await page.waitForTimeout(300);
+  expect(errors).toEqual([]);
 });

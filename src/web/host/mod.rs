@@ -54,7 +54,7 @@ pub type Shared = Rc<RefCell<Host>>;
 /// Mounts the scene `req` asks for into `root`. Bad URL values are named
 /// in a notice and ignored; clamped values are noted.
 pub fn mount(root: &web_sys::Element, req: SceneRequest) -> Shared {
-    let els = page::build(root, req.spec, req.embed, req.speed);
+    let els = page::build(root, &req);
     let host = Rc::new(RefCell::new(Host {
         session: Session::new(&req),
         els,
@@ -75,10 +75,12 @@ pub fn mount(root: &web_sys::Element, req: SceneRequest) -> Shared {
         }
     };
     let panel = host.borrow().els.panel.clone();
+    let shown = |name: &str| req.controls.as_ref().is_none_or(|c| c.contains(&name));
     let built: Vec<(&'static str, Control)> = req
         .spec
         .params
         .iter()
+        .filter(|p| shown(p.name))
         .map(|p| (p.name, controls::build(&panel, p, changed.clone())))
         .collect();
     host.borrow_mut().controls = built;

@@ -1,6 +1,7 @@
 //! The elements of a scene page, built in one place and returned, so the
 //! host holds them by name instead of looking them up.
 
+use crate::page::SceneRequest;
 use crate::scenes::SceneSpec;
 use crate::web::dom::{append, attr, el, show, typed};
 use web_sys::{Element, HtmlCanvasElement, HtmlInputElement};
@@ -18,6 +19,8 @@ pub struct Elements {
     pub embed_code: HtmlInputElement,
     pub panel: Element,
     pub readouts: Element,
+    /// The scene's whole page (what goes fullscreen).
+    pub page: Element,
 }
 
 pub struct Toolbar {
@@ -29,14 +32,23 @@ pub struct Toolbar {
     pub embed: Element,
     pub png: Element,
     pub csv: Element,
+    pub fullscreen: Element,
+    /// Embedded: show or hide the readouts and the parameters.
+    pub show_readouts: Element,
+    pub show_parameters: Element,
+    /// Embedded: a link to the scene's own page in this state.
+    pub open_full: Option<Element>,
 }
 
-/// Builds the page of `spec` into `root`: header (unless embedded), the
-/// notices and banners, the figure, the toolbar, links, readouts and the
-/// parameter panel.
-pub fn build(root: &Element, spec: &SceneSpec, embed: bool, speed: u64) -> Elements {
-    let page = el("div", if embed { "scene embed" } else { "scene" }, "");
-    if !embed {
+/// Builds the page of the scene `req` asks for into `root`: header,
+/// notices, the figure with its banner, the toolbar, links, readouts and
+/// the parameter panel. Embedded (`embed=1`), the figure fills the frame
+/// under a compact bar and the readouts and parameters open on demand
+/// (or only the `controls=` ones are shown, always).
+pub fn build(root: &Element, req: &SceneRequest) -> Elements {
+    let spec = req.spec;
+    let page = el("div", if req.embed { "scene embed" } else { "scene" }, "");
+    if !req.embed {
         append(&page, &header(spec));
     }
     let notices = el("div", "notices", "");
@@ -52,13 +64,14 @@ pub fn build(root: &Element, spec: &SceneSpec, embed: bool, speed: u64) -> Eleme
     let canvas: HtmlCanvasElement = typed("canvas", "figure");
     canvas.set_id("figure");
     attr(&canvas, "role", "img");
+    attr(&canvas, "tabindex", "0");
     attr(&canvas, "aria-label", &format!("{} figure", spec.title));
     let stage = el("div", "stage", "");
     // The banner lies over the figure, so its appearance moves nothing.
     append(&stage, &status);
     append(&stage, &canvas);
     append(&main_col, &stage);
-    let toolbar = toolbar(speed);
+    let toolbar = toolbar(req);
     append(&main_col, &toolbar.0);
     let links = el("div", "links", "");
     let share = labelled_output(&links, "share-link", "link to this state");
@@ -75,6 +88,11 @@ pub fn build(root: &Element, spec: &SceneSpec, embed: bool, speed: u64) -> Eleme
     attr(&panel, "id", "parameters");
     append(&body, &panel);
     append(&page, &body);
+    if req.embed {
+        show(&links, false);
+        show(&readouts, false);
+        show(&panel, req.controls.is_some());
+    }
     append(root, &page);
     Elements {
         notices,
@@ -88,6 +106,7 @@ pub fn build(root: &Element, spec: &SceneSpec, embed: bool, speed: u64) -> Eleme
         embed_code,
         panel,
         readouts,
+        page,
     }
 }
 
@@ -127,7 +146,7 @@ fn progress_bar() -> Element {
     progress
 }
 
-fn toolbar(speed: u64) -> (Element, Toolbar) {
+fn toolbar(req: &SceneRequest) -> (Element, Toolbar) {
     let bar = el("div", "toolbar", "");
     attr(&bar, "role", "toolbar");
     attr(&bar, "aria-label", "run");
@@ -140,7 +159,7 @@ fn toolbar(speed: u64) -> (Element, Toolbar) {
     input.set_type("number");
     input.set_min("1");
     input.set_max(&crate::page::request::MAX_SPEED.to_string());
-    input.set_value(&speed.to_string());
+    input.set_value(&req.speed.to_string());
     append(&label, &input);
     append(&bar, &label);
     let more = el("span", "more", "");
@@ -149,9 +168,34 @@ fn toolbar(speed: u64) -> (Element, Toolbar) {
     let png = button(&more, "png", "PNG");
     let csv = button(&more, "csv", "CSV");
     append(&bar, &more);
-    let jump = el("a", "to-parameters", "Parameters ↓");
-    attr(&jump, "href", "#parameters");
-    append(&bar, &jump);
+    let show_readouts = button(&bar, "show-readouts", "Readouts");
+    let show_parameters = button(&bar, "show-parameters", "Parameters");
+    for b in [&show_readouts, &show_parameters] {
+        attr(b, "aria-expanded", "false");
+        show(b, req.embed);
+    }
+    attr(&show_readouts, "aria-controls", "readouts");
+    attr(&show_parameters, "aria-controls", "parameters");
+    if req.controls.is_some() {
+        show(&show_parameters, false);
+    }
+    let fullscreen = button(&bar, "fullscreen", "Fullscreen");
+    attr(&fullscreen, "aria-pressed", "false");
+    let mut open_full = None;
+    if req.embed {
+        show(&more, false);
+        let full = el("a", "open-full", "open ↗");
+        attr(&full, "target", "_blank");
+        attr(&full, "rel", "noopener");
+        attr(&full, "id", "open-full");
+        attr(&full, "title", "open this scene on its own page");
+        append(&bar, &full);
+        open_full = Some(full);
+    } else {
+        let jump = el("a", "to-parameters", "Parameters ↓");
+        attr(&jump, "href", "#parameters");
+        append(&bar, &jump);
+    }
     let t = Toolbar {
         play,
         step,
@@ -161,6 +205,10 @@ fn toolbar(speed: u64) -> (Element, Toolbar) {
         embed,
         png,
         csv,
+        fullscreen,
+        show_readouts,
+        show_parameters,
+        open_full,
     };
     (bar, t)
 }

@@ -34,7 +34,7 @@ impl Host {
             .parent_element()
             .map_or(900, |p| p.client_width())
             .clamp(280, 1400) as f64;
-        let css_h = chart::height_for(&fig, css_w).round();
+        let css_h = self.fit_height(chart::height_for(&fig, css_w)).round();
         let (w, h) = ((css_w * dpr).round() as u32, (css_h * dpr).round() as u32);
         let canvas = &self.els.canvas;
         if canvas.width() != w || canvas.height() != h {
@@ -66,6 +66,25 @@ impl Host {
         attr(canvas, "data-steps", &self.session.run.steps().to_string());
         attr(canvas, "data-step-ms", &format!("{:.2}", self.costs.0));
         attr(canvas, "data-render-ms", &format!("{:.2}", self.costs.1));
+    }
+
+    /// Embedded or fullscreen, the figure fits the window's height (under
+    /// the toolbar), squeezed by at most a fifth; on a page it takes the
+    /// height its layout wants and the page scrolls.
+    fn fit_height(&self, wanted: f64) -> f64 {
+        let fullscreen = crate::web::dom::document().fullscreen_element().is_some();
+        if !(self.session.embed || fullscreen) {
+            return wanted;
+        }
+        let window_h = window()
+            .inner_height()
+            .ok()
+            .and_then(|v| v.as_f64())
+            .unwrap_or(wanted);
+        // Everything on the page but the canvas (bar, open controls) stays visible.
+        let page = self.els.page.get_bounding_client_rect().height();
+        let others = (page - self.els.canvas.client_height() as f64).max(0.0);
+        (window_h - others - 12.0).clamp(0.8 * wanted, wanted)
     }
 
     /// The progress bar: what runs and how far it is, or idle. The bar

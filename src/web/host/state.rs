@@ -3,8 +3,9 @@
 
 use super::Host;
 use crate::scenes::run::series_csv;
-use crate::web::dom::{download, window};
+use crate::web::dom::{attr, download, window};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 impl Host {
     pub(super) fn page_url(&self, q: &str) -> String {
@@ -19,8 +20,12 @@ impl Host {
 
     pub(super) fn update_url(&self) {
         let q = self.session.query(self.session.embed);
+        // A sandboxed frame may refuse history changes: the state is still shown.
         if let Ok(h) = window().history() {
             let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&q));
+        }
+        if let Some(a) = &self.els.toolbar.open_full {
+            attr(a, "href", &self.page_url(&self.session.query(false)));
         }
     }
 
@@ -41,8 +46,13 @@ impl Host {
         };
         target.set_value(&text);
         target.select();
-        // The clipboard may be refused (no permission, a frame's policy):
-        // the text stays selected in the box, and the refusal is caught.
+        // A frame's permissions policy may forbid the clipboard: then the
+        // text stays selected in its box to copy by hand. Elsewhere the
+        // clipboard may still refuse (no focus): that refusal is caught.
+        if !clipboard_allowed() {
+            self.show_notices(&["the clipboard is not allowed in this frame: the text is selected in its box, copy it with Ctrl+C".into()]);
+            return;
+        }
         let promise = window().navigator().clipboard().write_text(&text);
         let ignore = Closure::<dyn FnMut(JsValue)>::new(|_: JsValue| {});
         let _ = promise.catch(&ignore);
@@ -63,4 +73,22 @@ impl Host {
             download(&href, &format!("{}.png", self.session.spec().name));
         }
     }
+}
+
+/// Whether this document may write to the clipboard: asks the permissions
+/// policy (`document.featurePolicy.allowsFeature`, where the browser has
+/// it); a browser without it is let to try.
+fn clipboard_allowed() -> bool {
+    let doc = crate::web::dom::document();
+    let Ok(policy) = js_sys::Reflect::get(&doc, &JsValue::from_str("featurePolicy")) else {
+        return true;
+    };
+    let Ok(allows) = js_sys::Reflect::get(&policy, &JsValue::from_str("allowsFeature")) else {
+        return true;
+    };
+    let Some(f) = allows.dyn_ref::<js_sys::Function>() else {
+        return true;
+    };
+    f.call1(&policy, &JsValue::from_str("clipboard-write"))
+        .map_or(true, |v| v.as_bool() != Some(false))
 }

@@ -4,7 +4,7 @@
 use super::Shared;
 use crate::page::command::{self, Command};
 use crate::web::controls;
-use crate::web::dom::{document, on, window};
+use crate::web::dom::{attr, document, on, set_disabled, show, window};
 use wasm_bindgen::JsCast;
 use web_sys::{Element, MouseEvent};
 
@@ -37,8 +37,66 @@ pub(super) fn wire(host: &Shared) {
         h.command(Command::Speed(input.value()));
         input.set_value(&h.session.speed.to_string());
     });
+    wire_toggles(host);
     wire_pointer(host);
     wire_keys(host);
+}
+
+/// Embedded: the readouts and the parameters open on demand; everywhere:
+/// fullscreen, where the page (or the frame's host) allows it.
+fn wire_toggles(host: &Shared) {
+    let (t, readouts, panel, page) = {
+        let h = host.borrow();
+        let t = &h.els.toolbar;
+        let b = [&t.show_readouts, &t.show_parameters, &t.fullscreen].map(Element::clone);
+        (
+            b,
+            h.els.readouts.clone(),
+            h.els.panel.clone(),
+            h.els.page.clone(),
+        )
+    };
+    let [show_readouts, show_parameters, fullscreen] = t;
+    toggle_on(&show_readouts, readouts);
+    toggle_on(&show_parameters, panel);
+    if !document().fullscreen_enabled() {
+        let why = "fullscreen is not allowed here (an iframe needs allowfullscreen)";
+        set_disabled(&fullscreen, true, why);
+        return;
+    }
+    on(&fullscreen, "click", move |_| {
+        let doc = document();
+        if doc.fullscreen_element().is_some() {
+            doc.exit_fullscreen();
+        } else {
+            let _ = page.request_fullscreen();
+        }
+    });
+    let h = host.clone();
+    on(&document(), "fullscreenchange", move |_| {
+        let mut h = h.borrow_mut();
+        let on = document().fullscreen_element().is_some();
+        attr(
+            &h.els.toolbar.fullscreen,
+            "aria-pressed",
+            if on { "true" } else { "false" },
+        );
+        h.els.toolbar.fullscreen.set_text_content(Some(if on {
+            "Exit fullscreen"
+        } else {
+            "Fullscreen"
+        }));
+        h.dirty = true;
+    });
+}
+
+fn toggle_on(button: &Element, target: Element) {
+    let b = button.clone();
+    on(button, "click", move |_| {
+        let open = b.get_attribute("aria-expanded").as_deref() != Some("true");
+        attr(&b, "aria-expanded", if open { "true" } else { "false" });
+        show(&target, open);
+    });
 }
 
 fn command_on(host: &Shared, target: &Element, make: impl Fn() -> Command + 'static) {
