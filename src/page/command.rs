@@ -82,7 +82,7 @@ pub fn from_message(text: &str) -> Option<Result<Command, String>> {
 }
 
 /// A JSON value as the raw text a URL would carry (arrays comma-joined).
-fn raw_value(v: &Value) -> String {
+pub fn raw_value(v: &Value) -> String {
     match v {
         Value::String(s) => s.clone(),
         Value::Array(items) => items

@@ -3,7 +3,7 @@
 //! choice, a checkbox group for a set. Each control reports raw text to the
 //! host, which parses it with the same code as the CLI.
 
-use super::dom::{append, attr, el, on, typed};
+use super::dom::{append, attr, el, on, typed, Ids};
 use crate::scenes::{Kind, ParamSpec, Scale, Value};
 use wasm_bindgen::JsCast;
 use web_sys::{Element, HtmlInputElement, HtmlSelectElement};
@@ -33,11 +33,12 @@ pub enum Control {
 pub fn build(
     parent: &Element,
     spec: &'static ParamSpec,
+    ids: &Ids,
     changed: impl Fn(&str, String) + Clone + 'static,
 ) -> Control {
     let row = el("div", "control", "");
     attr(&row, "data-param", spec.name);
-    let id = format!("param-{}", spec.name);
+    let id = ids.of(&format!("param-{}", spec.name));
     let control = match &spec.kind {
         Kind::Range {
             min,

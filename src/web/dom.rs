@@ -72,3 +72,14 @@ pub fn set_disabled(e: &Element, disabled: bool, why: &str) {
         let _ = e.remove_attribute("title");
     }
 }
+
+/// Element ids of one scene on a page: bare for the app's single scene,
+/// prefixed for each scene a course page mounts (several may share a page).
+#[derive(Clone, Debug, Default)]
+pub struct Ids(pub String);
+
+impl Ids {
+    pub fn of(&self, base: &str) -> String {
+        format!("{}{}", self.0, base)
+    }
+}

@@ -2,6 +2,7 @@
 //! URL and mounts it. Everything here is glue; the numbers come from the
 //! pure modules.
 
+pub mod api;
 mod canvas;
 mod controls;
 pub mod dom;

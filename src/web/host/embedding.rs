@@ -25,12 +25,35 @@ impl Host {
         }));
     }
 
-    /// The state message for the embedding page.
+    /// The state message for the embedding page and the page's listeners
+    /// (`SceneHandle::onState`), at most every POST_EVERY_MS while playing.
     pub(super) fn post_state(&mut self, now: f64) {
-        if !self.framed || (self.session.playing && now - self.last_post < POST_EVERY_MS) {
+        let wanted = self.framed || !self.listeners.is_empty();
+        if !wanted || (self.session.playing && now - self.last_post < POST_EVERY_MS) {
             return;
         }
         self.last_post = now;
+        let state = self.state_json();
+        if self.framed {
+            messages::post(&state);
+        }
+        if !self.listeners.is_empty() {
+            let js = js_sys::JSON::parse(&state.to_string()).unwrap_or(wasm_bindgen::JsValue::NULL);
+            for f in &self.listeners {
+                let _ = f.call1(&wasm_bindgen::JsValue::NULL, &js);
+            }
+        }
+    }
+
+    /// Calls `f(state)` after drawings, like a state message.
+    pub fn listen(&mut self, f: js_sys::Function) {
+        self.listeners.push(f);
+        self.last_post = f64::NEG_INFINITY;
+        self.dirty = true;
+    }
+
+    /// The state: scene, steps, playing, status, parameters, observables.
+    pub fn state_json(&self) -> Value {
         let number = |x: f64| serde_json::Number::from_f64(x).map_or(Value::Null, Into::into);
         let run = &self.session.run;
         let observables: serde_json::Map<String, Value> = run
@@ -44,7 +67,7 @@ impl Host {
             .map(|(k, v)| (k.to_string(), serde_json::to_value(v).unwrap_or_default()))
             .collect();
         let diverged = run.divergence_message();
-        messages::post(&json!({
+        json!({
             "source": "particle-lab",
             "type": "state",
             "scene": self.session.spec().name,
@@ -54,6 +77,6 @@ impl Host {
             "diverged": diverged,
             "params": params,
             "observables": observables,
-        }));
+        })
     }
 }

@@ -15,7 +15,7 @@ pub use render::layout_report;
 
 use super::canvas::TextSizes;
 use super::controls::{self, Control};
-use super::dom::{on, window};
+use super::dom::{on, window, Ids};
 use super::messages;
 use crate::page::{Command, Outcome, SceneRequest, Session};
 use crate::render::chart::PanelLayout;
@@ -47,14 +47,26 @@ pub struct Host {
     framed: bool,
     last_post: f64,
     dirty: bool,
+    ids: Ids,
+    /// False once the scene is taken off its page: the frame loop ends.
+    alive: bool,
+    /// The page's state listeners (`SceneHandle::onState`).
+    listeners: Vec<js_sys::Function>,
 }
 
 pub type Shared = Rc<RefCell<Host>>;
 
-/// Mounts the scene `req` asks for into `root`. Bad URL values are named
-/// in a notice and ignored; clamped values are noted.
+/// Mounts the scene `req` asks for into `root`, as the app's one scene.
+/// Bad URL values are named in a notice and ignored; clamped values are
+/// noted.
 pub fn mount(root: &web_sys::Element, req: SceneRequest) -> Shared {
-    let els = page::build(root, &req);
+    mount_with(root, req, Ids::default())
+}
+
+/// Mounts a scene whose element ids carry `ids`' prefix (one of several
+/// scenes on a course page).
+pub fn mount_with(root: &web_sys::Element, req: SceneRequest, ids: Ids) -> Shared {
+    let els = page::build(root, &req, &ids);
     let host = Rc::new(RefCell::new(Host {
         session: Session::new(&req),
         els,
@@ -66,6 +78,9 @@ pub fn mount(root: &web_sys::Element, req: SceneRequest) -> Shared {
         framed: messages::framed(),
         last_post: f64::NEG_INFINITY,
         dirty: true,
+        ids: ids.clone(),
+        alive: true,
+        listeners: Vec::new(),
     }));
     let weak = Rc::downgrade(&host);
     let changed = move |name: &str, raw: String| {
@@ -81,7 +96,7 @@ pub fn mount(root: &web_sys::Element, req: SceneRequest) -> Shared {
         .params
         .iter()
         .filter(|p| shown(p.name))
-        .map(|p| (p.name, controls::build(&panel, p, changed.clone())))
+        .map(|p| (p.name, controls::build(&panel, p, &ids, changed.clone())))
         .collect();
     host.borrow_mut().controls = built;
     wiring::wire(&host);
@@ -148,6 +163,17 @@ impl Host {
         &self.session.run
     }
 
+    pub fn playing(&self) -> bool {
+        self.session.playing
+    }
+
+    /// Takes the scene off its page: its elements go, its frame loop ends.
+    pub fn destroy(&mut self) {
+        self.alive = false;
+        self.session.playing = false;
+        self.els.page.remove();
+    }
+
     fn sync_controls(&self) {
         for (name, c) in &self.controls {
             if let Some(v) = self.session.run.params.get(name) {
@@ -212,6 +238,11 @@ fn start_loop(host: &Shared) {
     let again = cell.clone();
     let h = host.clone();
     *cell.borrow_mut() = Some(Closure::new(move || {
+        if !h.borrow().alive {
+            // Dropping the closure from inside itself is not allowed; the
+            // loop just stops asking for frames.
+            return;
+        }
         h.borrow_mut().frame();
         if let Some(f) = again.borrow().as_ref() {
             let _ = window().request_animation_frame(f.as_ref().unchecked_ref());

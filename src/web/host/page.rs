@@ -3,7 +3,7 @@
 
 use crate::page::SceneRequest;
 use crate::scenes::SceneSpec;
-use crate::web::dom::{append, attr, el, show, typed};
+use crate::web::dom::{append, attr, el, show, typed, Ids};
 use web_sys::{Element, HtmlCanvasElement, HtmlInputElement};
 
 pub struct Elements {
@@ -45,7 +45,7 @@ pub struct Toolbar {
 /// the parameter panel. Embedded (`embed=1`), the figure fills the frame
 /// under a compact bar and the readouts and parameters open on demand
 /// (or only the `controls=` ones are shown, always).
-pub fn build(root: &Element, req: &SceneRequest) -> Elements {
+pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
     let spec = req.spec;
     let page = el("div", if req.embed { "scene embed" } else { "scene" }, "");
     if !req.embed {
@@ -53,16 +53,16 @@ pub fn build(root: &Element, req: &SceneRequest) -> Elements {
     }
     let notices = el("div", "notices", "");
     attr(&notices, "role", "status");
-    attr(&notices, "id", "notices");
+    attr(&notices, "id", &ids.of("notices"));
     append(&page, &notices);
-    let (status, status_text, status_reset) = banner();
+    let (status, status_text, status_reset) = banner(ids);
 
     let body = el("div", "scene-body", "");
     let main_col = el("div", "main-col", "");
-    let progress = progress_bar();
+    let progress = progress_bar(ids);
     append(&main_col, &progress);
     let canvas: HtmlCanvasElement = typed("canvas", "figure");
-    canvas.set_id("figure");
+    canvas.set_id(&ids.of("figure"));
     attr(&canvas, "role", "img");
     attr(&canvas, "tabindex", "0");
     attr(&canvas, "aria-label", &format!("{} figure", spec.title));
@@ -71,21 +71,21 @@ pub fn build(root: &Element, req: &SceneRequest) -> Elements {
     append(&stage, &status);
     append(&stage, &canvas);
     append(&main_col, &stage);
-    let toolbar = toolbar(req);
+    let toolbar = toolbar(req, ids);
     append(&main_col, &toolbar.0);
     let links = el("div", "links", "");
-    let share = labelled_output(&links, "share-link", "link to this state");
-    let embed_code = labelled_output(&links, "embed-code", "iframe snippet");
+    let share = labelled_output(&links, &ids.of("share-link"), "link to this state");
+    let embed_code = labelled_output(&links, &ids.of("embed-code"), "iframe snippet");
     append(&main_col, &links);
     let readouts = el("section", "readouts", "");
     attr(&readouts, "aria-live", "polite");
     attr(&readouts, "aria-label", "observables");
-    attr(&readouts, "id", "readouts");
+    attr(&readouts, "id", &ids.of("readouts"));
     append(&main_col, &readouts);
     append(&body, &main_col);
     let panel = el("section", "controls", "");
     attr(&panel, "aria-label", "parameters");
-    attr(&panel, "id", "parameters");
+    attr(&panel, "id", &ids.of("parameters"));
     append(&body, &panel);
     append(&page, &body);
     if req.embed {
@@ -121,21 +121,21 @@ fn header(spec: &SceneSpec) -> Element {
     head
 }
 
-fn banner() -> (Element, Element, Element) {
+fn banner(ids: &Ids) -> (Element, Element, Element) {
     let status = el("div", "banner diverged", "");
-    attr(&status, "id", "status");
+    attr(&status, "id", &ids.of("status"));
     attr(&status, "role", "alert");
     let text = el("span", "", "");
-    attr(&text, "id", "status-text");
+    attr(&text, "id", &ids.of("status-text"));
     append(&status, &text);
-    let reset = button(&status, "status-reset", "Reset");
+    let reset = button(&status, &ids.of("status-reset"), "Reset");
     show(&status, false);
     (status, text, reset)
 }
 
-fn progress_bar() -> Element {
+fn progress_bar(ids: &Ids) -> Element {
     let progress = el("div", "progress", "");
-    attr(&progress, "id", "progress");
+    attr(&progress, "id", &ids.of("progress"));
     attr(&progress, "role", "progressbar");
     attr(&progress, "aria-label", "background work");
     attr(&progress, "aria-valuemin", "0");
@@ -146,16 +146,16 @@ fn progress_bar() -> Element {
     progress
 }
 
-fn toolbar(req: &SceneRequest) -> (Element, Toolbar) {
+fn toolbar(req: &SceneRequest, ids: &Ids) -> (Element, Toolbar) {
     let bar = el("div", "toolbar", "");
     attr(&bar, "role", "toolbar");
     attr(&bar, "aria-label", "run");
-    let play = button(&bar, "play", "Play");
-    let step = button(&bar, "step", "Step");
-    let reset = button(&bar, "reset", "Reset");
+    let play = button(&bar, &ids.of("play"), "Play");
+    let step = button(&bar, &ids.of("step"), "Step");
+    let reset = button(&bar, &ids.of("reset"), "Reset");
     let label = el("label", "speed", "steps per frame ");
     let input: HtmlInputElement = typed("input", "number");
-    input.set_id("speed");
+    input.set_id(&ids.of("speed"));
     input.set_type("number");
     input.set_min("1");
     input.set_max(&crate::page::request::MAX_SPEED.to_string());
@@ -163,23 +163,23 @@ fn toolbar(req: &SceneRequest) -> (Element, Toolbar) {
     append(&label, &input);
     append(&bar, &label);
     let more = el("span", "more", "");
-    let share = button(&more, "share", "Share");
-    let embed = button(&more, "embed", "Embed");
-    let png = button(&more, "png", "PNG");
-    let csv = button(&more, "csv", "CSV");
+    let share = button(&more, &ids.of("share"), "Share");
+    let embed = button(&more, &ids.of("embed"), "Embed");
+    let png = button(&more, &ids.of("png"), "PNG");
+    let csv = button(&more, &ids.of("csv"), "CSV");
     append(&bar, &more);
-    let show_readouts = button(&bar, "show-readouts", "Readouts");
-    let show_parameters = button(&bar, "show-parameters", "Parameters");
+    let show_readouts = button(&bar, &ids.of("show-readouts"), "Readouts");
+    let show_parameters = button(&bar, &ids.of("show-parameters"), "Parameters");
     for b in [&show_readouts, &show_parameters] {
         attr(b, "aria-expanded", "false");
         show(b, req.embed);
     }
-    attr(&show_readouts, "aria-controls", "readouts");
-    attr(&show_parameters, "aria-controls", "parameters");
+    attr(&show_readouts, "aria-controls", &ids.of("readouts"));
+    attr(&show_parameters, "aria-controls", &ids.of("parameters"));
     if req.controls.is_some() {
         show(&show_parameters, false);
     }
-    let fullscreen = button(&bar, "fullscreen", "Fullscreen");
+    let fullscreen = button(&bar, &ids.of("fullscreen"), "Fullscreen");
     attr(&fullscreen, "aria-pressed", "false");
     let mut open_full = None;
     if req.embed {
@@ -187,13 +187,13 @@ fn toolbar(req: &SceneRequest) -> (Element, Toolbar) {
         let full = el("a", "open-full", "open ↗");
         attr(&full, "target", "_blank");
         attr(&full, "rel", "noopener");
-        attr(&full, "id", "open-full");
+        attr(&full, "id", &ids.of("open-full"));
         attr(&full, "title", "open this scene on its own page");
         append(&bar, &full);
         open_full = Some(full);
     } else {
         let jump = el("a", "to-parameters", "Parameters ↓");
-        attr(&jump, "href", "#parameters");
+        attr(&jump, "href", &format!("#{}", ids.of("parameters")));
         append(&bar, &jump);
     }
     let t = Toolbar {

@@ -34,7 +34,7 @@ impl Host {
                 let row = el("div", "readout", "");
                 append(&row, &el("span", "name", &label));
                 let out = el("output", "", &text);
-                attr(&out, "id", &format!("obs-{name}"));
+                attr(&out, "id", &self.ids.of(&format!("obs-{name}")));
                 append(&row, &out);
                 append(&self.els.readouts, &row);
                 shown.push((name, out, text));

@@ -142,11 +142,24 @@ fn wire_pointer(host: &Shared) {
     on(&canvas, "pointermove", move |e| drag(e, false));
 }
 
-/// Space plays or pauses, "s" steps, "r" resets (not while typing).
+/// Space plays or pauses, "s" steps, "r" resets (not while typing). The
+/// app's one scene takes them anywhere on the page; a scene among several
+/// only while the focus is inside it.
 fn wire_keys(host: &Shared) {
     let h = host.clone();
+    let (scope, shared_page) = {
+        let h = host.borrow();
+        (h.els.page.clone(), !h.ids.0.is_empty())
+    };
     on(&document(), "keydown", move |e| {
         if controls::is_text_entry(e.target()) {
+            return;
+        }
+        let inside = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::Node>().ok())
+            .is_some_and(|n| scope.contains(Some(&n)));
+        if shared_page && !inside {
             return;
         }
         let Some(k) = e.dyn_ref::<web_sys::KeyboardEvent>() else {
