@@ -8,6 +8,7 @@ pub mod kernels;
 pub mod lyapunov;
 pub mod md;
 pub mod numerics;
+pub mod poisson;
 pub mod problems;
 pub mod remeshing;
 pub mod render;
