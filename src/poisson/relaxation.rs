@@ -8,6 +8,10 @@
 //!   chosen ordering; omega = 1 is Gauss-Seidel (B = L(A) in the notes).
 //!   Orderings: lexicographic (x fastest) and red-black (all (i + j) even
 //!   points, then all odd ones).
+//!
+//! On the periodic box with n even, Jacobi's M has the eigenvalue -1 (the
+//! checkerboard mode, which undamped Jacobi flips sign each sweep), so the
+//! undamped method does not converge there; damped Jacobi and SOR do.
 
 use super::mesh::{Boundary, Field, Mesh};
 use super::operator::{Work, FLOPS_RELAX};

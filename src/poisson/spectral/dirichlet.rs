@@ -1,6 +1,6 @@
 //! The Dirichlet square solved by the discrete sine transform: the sines
 //! sin(j pi x) sin(k pi y) are the 5-point Laplacian's eigenvectors there,
-//! with eigenvalues -(4/h^2)(sin^2(j pi h/2) + sin^2(k pi h/2)). Boundary
+//! with eigenvalues -(4/h^2)(sin^2(j pi / 2(n+1)) + sin^2(k pi / 2(n+1))). Boundary
 //! values on the field's ghost ring are moved to the right-hand side.
 
 use super::fft2::{transpose_square, FftBackend, SineTransform};
@@ -29,7 +29,7 @@ impl DirichletDst {
         let eig = |k: usize| -> f64 {
             match symbol {
                 Symbol::FivePoint => {
-                    let s = libm::sin(0.5 * PI * (k + 1) as f64 * h);
+                    let s = libm::sin(0.5 * PI * (k + 1) as f64 / (n + 1) as f64);
                     -4.0 * s * s / (h * h)
                 }
                 Symbol::Exact => {

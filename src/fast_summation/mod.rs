@@ -1,0 +1,27 @@
+//! Fast summation of the 2-D Green's function over particles (notes ch.2
+//! sec.4.1, eq. 63: u = G * f with particles as the quadrature points):
+//! phi(x) = sum_j q_j G_eps(x - x_j), G = -ln r / (2 pi), and its field
+//! g = grad phi, by direct summation (O(N^2)) and by the Barnes-Hut
+//! treecode with complex multipoles of order p (O(N log N)).
+//!
+//! - `kernel`: the point kernel and its regularisations (Gaussian,
+//!   Rosenhead-Moore, Winckelmans-Leonard) behind the `Kernel` trait; the
+//!   vortex velocity is the field turned, (u, v) = (g_y, -g_x).
+//! - `direct`: the reference sum, the counters, `Evaluation`.
+//! - `tree`, `multipole`, `treecode`: the quadtree (cells for drawing),
+//!   Greengard-Rokhlin expansions, the tree walk (and `trace`: which cells
+//!   one target opened).
+//!
+//! The vortex scene calls `direct::direct_sum(&x, &gamma, &x, &kernel,
+//! false).velocity()` or `treecode::Treecode::new(&x, &gamma,
+//! params)?.evaluate(&x, &kernel, false).velocity()`.
+
+pub mod direct;
+pub mod kernel;
+pub mod multipole;
+pub mod tree;
+pub mod treecode;
+
+pub use direct::{direct_sum, Counters, Evaluation};
+pub use kernel::{perpendicular, Kernel, Smoothing};
+pub use treecode::{Params, Treecode, Visit};
