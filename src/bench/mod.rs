@@ -2,13 +2,17 @@
 //! Chromium: the same code, the same table, so wasm and native are compared
 //! side by side. Timing goes through an injected millisecond clock.
 
+mod fast_summation;
 mod integrators;
 mod lyapunov;
 mod md;
+mod poisson;
 
+pub use fast_summation::fast_summation;
 pub use integrators::integrators;
 pub use lyapunov::lyapunov;
 pub use md::md;
+pub use poisson::poisson;
 
 use serde_json::{json, Value};
 
@@ -87,8 +91,10 @@ pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
         "integrators" => Some(integrators(clock)),
         "md" => Some(md(clock)),
         "lyapunov" => Some(lyapunov(clock)),
+        "poisson" => Some(poisson(clock)),
+        "fast_summation" => Some(fast_summation(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 3] = ["integrators", "md", "lyapunov"];
+pub const NAMES: [&str; 5] = ["integrators", "md", "lyapunov", "poisson", "fast_summation"];

@@ -157,6 +157,16 @@ pub struct Relax {
     scratch: Field,
 }
 
+impl Relax {
+    /// Any relaxation (for example red-black SOR) as a solver on `mesh`.
+    pub fn new(relaxation: Relaxation, mesh: Mesh) -> Relax {
+        Relax {
+            relaxation,
+            scratch: Field::zeros(mesh),
+        }
+    }
+}
+
 impl Solver for Relax {
     fn name(&self) -> &'static str {
         self.relaxation.name()
