@@ -62,6 +62,56 @@ fn jacobi_and_gauss_seidel_rates_match_the_iteration_matrix() {
 }
 
 #[test]
+fn the_sweeps_are_the_splittings_m_equals_i_minus_b_inverse_a() {
+    use particle_lab::poisson::iteration_matrix::{
+        iteration_matrix, laplacian_matrix, spectral_radius, splitting_matrix,
+    };
+    use particle_lab::poisson::theory::rho_of;
+    for mesh in [Mesh::dirichlet_unit_square(10), Mesh::periodic_box(10, 1.0)] {
+        for r in [
+            Relaxation::jacobi(),
+            Relaxation::damped_jacobi(),
+            Relaxation::gauss_seidel(),
+            Relaxation::red_black(),
+            Relaxation::sor(1.7),
+        ] {
+            // B (I - M) = A, entry by entry.
+            let m = iteration_matrix(&r, &mesh);
+            let b = splitting_matrix(&r, &mesh);
+            let a = laplacian_matrix(&mesh);
+            let size = a.size;
+            let mut i_minus_m = m.clone();
+            for (k, v) in i_minus_m.values.iter_mut().enumerate() {
+                *v = if k / size == k % size { 1.0 } else { 0.0 } - *v;
+            }
+            let bm = b.product(&i_minus_m);
+            let worst = bm
+                .values
+                .iter()
+                .zip(&a.values)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst < 1e-12,
+                "{} {:?}: |B(I - M) - A| = {worst}",
+                r.name(),
+                mesh.boundary
+            );
+            if mesh.boundary == particle_lab::poisson::Boundary::Dirichlet {
+                if let Some(theory) = rho_of(&r, mesh.h) {
+                    let rho = spectral_radius(&m, 3000);
+                    println!(
+                        "n 10 {:13} rho(M) power method {rho:.5} theory {theory:.5}",
+                        r.name()
+                    );
+                    assert!(rel(rho, theory) < 0.02, "{}: {rho} {theory}", r.name());
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn sor_rates_match_young() {
     for n in [16, 32, 64, 128] {
         let h = 1.0 / (n + 1) as f64;
@@ -116,11 +166,11 @@ fn multigrid_v21_reduces_the_residual_independently_of_n() {
     for (label, meshes) in [
         (
             "dirichlet",
-            [31, 63, 127, 255, 511].map(Mesh::dirichlet_unit_square),
+            [31, 63, 127, 255, 511, 1023].map(Mesh::dirichlet_unit_square),
         ),
         (
             "periodic",
-            [32, 64, 128, 256, 512].map(|n| Mesh::periodic_box(n, 1.0)),
+            [32, 64, 128, 256, 512, 1024].map(|n| Mesh::periodic_box(n, 1.0)),
         ),
     ] {
         let factors: Vec<f64> = meshes
@@ -137,6 +187,23 @@ fn multigrid_v21_reduces_the_residual_independently_of_n() {
         assert!(hi <= 0.08, "{label}: V(2,1) factor {hi}");
         assert!((hi - lo) / lo < 0.10, "{label}: spread {lo}..{hi}");
     }
+    // The cycle drawn level by level: down through every level after its
+    // pre-smoothing, the coarsest solve, and up again.
+    let m = Mesh::dirichlet_unit_square(63);
+    let mut mg = Multigrid::new(m, Config::default()).expect("hierarchy");
+    let mut u = random_field(m, 1);
+    let mut levels = Vec::new();
+    mg.cycle_traced(
+        &mut u,
+        &Field::zeros(m),
+        &mut Work::default(),
+        &mut |l, f| levels.push((l, f.mesh.n)),
+    );
+    let meshes = mg.meshes();
+    let depth = meshes.len() - 1;
+    let expected: Vec<usize> = (0..depth).chain([depth]).chain((0..depth).rev()).collect();
+    assert_eq!(levels.iter().map(|v| v.0).collect::<Vec<_>>(), expected);
+    assert!(levels.iter().all(|&(l, n)| meshes[l].n == n));
     // W(2,1) is no worse than V(2,1); lexicographic Gauss-Seidel smooths
     // less than red-black.
     let m = Mesh::dirichlet_unit_square(255);

@@ -9,7 +9,7 @@ use super::{time_per_run, Table};
 use crate::fast_summation::{direct_sum, Params, Smoothing, Treecode};
 use crate::md::rng::SplitMix64;
 
-const SIZES: [usize; 5] = [1_000, 3_000, 10_000, 30_000, 100_000];
+const SIZES: [usize; 6] = [300, 1_000, 3_000, 10_000, 30_000, 100_000];
 const DIRECT_TARGETS: usize = 2_000;
 const BATCH_MS: f64 = 5.0;
 const BATCHES: u32 = 3;

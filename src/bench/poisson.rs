@@ -7,7 +7,7 @@ use crate::poisson::problems::periodic_manufactured;
 use crate::poisson::relaxation::{Ordering, Relaxation};
 use crate::poisson::solver::Relax;
 use crate::poisson::spectral::{FftBackend, PeriodicFft, Symbol};
-use crate::poisson::theory::omega_optimal;
+use crate::poisson::theory::{omega_optimal_for, rho_jacobi_periodic};
 use crate::poisson::{build, Field, Iteration, Options, Solver, SolverKind, Work};
 
 const N: usize = 512;
@@ -44,10 +44,9 @@ fn run(make: &dyn Fn() -> Box<dyn Solver>, f: &Field, iterations: usize) {
 pub fn poisson(clock: &dyn Fn() -> f64) -> Table {
     let p = periodic_manufactured(N);
     let mesh = p.mesh;
-    // The periodic box's smoothest Jacobi mode has cos(2 pi h): the optimal
-    // omega is the Dirichlet formula's at 2h. Red-black, the consistent
-    // ordering on the torus.
-    let omega = omega_optimal(2.0 * mesh.h);
+    // Young's optimal omega for the box's Jacobi radius cos^2(pi/n), with
+    // red-black ordering, which is consistent on the torus (n even).
+    let omega = omega_optimal_for(rho_jacobi_periodic(N));
     type Make = Box<dyn Fn() -> Box<dyn Solver>>;
     let opts = Options::default();
     let builder = move |k: SolverKind| -> Make {

@@ -60,30 +60,36 @@ impl Multipole {
         }
     }
 
-    /// The expansion's d/dz at z: a_0 / w - sum_k k a_k / w^{k+1}, w = z -
-    /// z_c, and (if asked) Re of the expansion itself; the field of
-    /// `kernel` is -(1/2 pi) (Re, -Im) of the derivative.
+    /// See `evaluate`.
     #[inline]
     pub fn evaluate(&self, z: [f64; 2], potential: bool) -> (Complex, f64) {
-        let w = Complex::new(z[0] - self.centre.re, z[1] - self.centre.im);
-        let r2 = w.norm_sqr();
-        let inv = Complex::new(w.re / r2, -w.im / r2);
-        let a = &self.coefficients;
-        // Horner in inv: sum_{k>=1} a_k inv^k and sum k a_k inv^{k+1}.
-        let mut s = Complex::ZERO;
-        let mut ds = Complex::ZERO;
-        for k in (1..a.len()).rev() {
-            s = (s + a[k]) * inv;
-            ds = (ds + a[k].scale(k as f64)) * inv;
-        }
-        let derivative = (a[0] - ds) * inv;
-        let pot = if potential {
-            a[0].re * 0.5 * libm::log(r2) + s.re
-        } else {
-            0.0
-        };
-        (derivative, pot)
+        evaluate(self.centre, &self.coefficients, z, potential)
     }
+}
+
+/// The expansion (centre, a_0..a_{p-1})'s d/dz at z: a_0 / w - sum_k k a_k
+/// / w^{k+1}, w = z - z_c, and (if asked) Re of the expansion itself; the
+/// field of the point kernel is -(1/2 pi) (Re, -Im) of the derivative and
+/// its potential -(1/2 pi) times the real part.
+#[inline]
+pub fn evaluate(centre: Complex, a: &[Complex], z: [f64; 2], potential: bool) -> (Complex, f64) {
+    let w = Complex::new(z[0] - centre.re, z[1] - centre.im);
+    let r2 = w.norm_sqr();
+    let inv = Complex::new(w.re / r2, -w.im / r2);
+    // Horner in inv: sum_{k>=1} a_k inv^k and sum k a_k inv^k.
+    let mut s = Complex::ZERO;
+    let mut ds = Complex::ZERO;
+    for k in (1..a.len()).rev() {
+        s = (s + a[k]) * inv;
+        ds = (ds + a[k].scale(k as f64)) * inv;
+    }
+    let derivative = (a[0] - ds) * inv;
+    let pot = if potential {
+        a[0].re * 0.5 * libm::log(r2) + s.re
+    } else {
+        0.0
+    };
+    (derivative, pot)
 }
 
 /// Binomial coefficients C(n, k) for n < p.

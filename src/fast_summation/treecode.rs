@@ -17,7 +17,7 @@
 
 use super::direct::{pair_sum, Evaluation};
 use super::kernel::{Kernel, FIELD_SCALE};
-use super::multipole::{Binomials, Multipole};
+use super::multipole::{evaluate, Binomials, Multipole};
 use super::tree::Quadtree;
 use crate::numerics::Complex;
 
@@ -91,6 +91,10 @@ pub struct Treecode {
     pub radii: Vec<f64>,
     points: Vec<[f64; 2]>,
     charges: Vec<f64>,
+    /// The walk's copy of the expansions: p coefficients per cell, in one
+    /// run (no pointer per cell), and (max(s, R) / theta)^2 per cell.
+    flat: Vec<Complex>,
+    open2: Vec<f64>,
 }
 
 impl Treecode {
@@ -124,8 +128,11 @@ impl Treecode {
             radii: Vec::new(),
             points: pts,
             charges: qs,
+            flat: Vec::new(),
+            open2: Vec::new(),
         };
         t.expand();
+        t.flatten();
         Ok(t)
     }
 
@@ -171,17 +178,33 @@ impl Treecode {
         self.radii = radii;
     }
 
+    fn flatten(&mut self) {
+        let p = self.params.order;
+        self.flat = self
+            .expansions
+            .iter()
+            .flat_map(|m| m.coefficients.iter().copied())
+            .collect();
+        let theta = self.params.theta;
+        self.open2 = (0..self.tree.cells.len())
+            .map(|c| {
+                let size = self.radii[c].max(self.tree.cells[c].side);
+                if theta > 0.0 {
+                    (size / theta) * (size / theta)
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        debug_assert_eq!(self.flat.len(), p * self.tree.cells.len());
+    }
+
     /// Whether cell c may be taken whole from z (squared distance d2 to
-    /// its centre); `near` is the kernel's point_beyond distance.
+    /// its centre): max(s, R) < theta d, and, when the kernel is
+    /// regularised, its nearest particle at least `near` away.
     #[inline]
     fn accept(&self, c: usize, d2: f64, near: f64) -> bool {
-        let r = self.radii[c];
-        let size = r.max(self.tree.cells[c].side);
-        let theta = self.params.theta;
-        if size * size >= theta * theta * d2 {
-            return false;
-        }
-        near == 0.0 || libm::sqrt(d2) - r >= near
+        d2 > self.open2[c] && (near == 0.0 || libm::sqrt(d2) - self.radii[c] >= near)
     }
 
     /// Field (and, if asked, potential) of the sources at the targets.
@@ -194,7 +217,9 @@ impl Treecode {
         let mut out = Evaluation::zeros(targets.len(), potential);
         let near = kernel.point_beyond(self.params.kernel_tolerance);
         let mut stack = Vec::with_capacity(64);
-        for (t, &z) in targets.iter().enumerate() {
+        // Consecutive targets in space walk nearly the same cells.
+        for t in morton_order(targets) {
+            let z = targets[t];
             let (g, phi) = self.walk(
                 z,
                 kernel,
@@ -246,11 +271,12 @@ impl Treecode {
         if !self.tree.cells.is_empty() && !self.points.is_empty() {
             stack.push(0);
         }
+        let p = self.params.order;
         while let Some(c) = stack.pop() {
-            let m = &self.expansions[c];
-            let (dx, dy) = (z[0] - m.centre.re, z[1] - m.centre.im);
+            let centre = self.expansions[c].centre;
+            let (dx, dy) = (z[0] - centre.re, z[1] - centre.im);
             if self.accept(c, dx * dx + dy * dy, near) {
-                let (d, phi) = m.evaluate(z, potential);
+                let (d, phi) = evaluate(centre, &self.flat[c * p..(c + 1) * p], z, potential);
                 far_d = far_d + d;
                 far_phi += phi;
                 counters.particle_cell += 1;
@@ -304,4 +330,39 @@ fn weighted_centre(pts: &[[f64; 2]], qs: &[f64], fallback: [f64; 2]) -> Complex 
     } else {
         Complex::new(fallback[0], fallback[1])
     }
+}
+
+/// Target indices sorted along a Morton (Z-order) curve over their
+/// bounding box, 16 bits per axis.
+fn morton_order(targets: &[[f64; 2]]) -> Vec<usize> {
+    let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+    for z in targets {
+        for a in 0..2 {
+            lo[a] = lo[a].min(z[a]);
+            hi[a] = hi[a].max(z[a]);
+        }
+    }
+    let scale = |a: usize, v: f64| -> u32 {
+        let w = hi[a] - lo[a];
+        let t = if w > 0.0 && v.is_finite() {
+            (v - lo[a]) / w
+        } else {
+            0.0
+        };
+        (t.clamp(0.0, 1.0) * 65535.0) as u32
+    };
+    let spread = |mut x: u32| -> u32 {
+        x &= 0xffff;
+        x = (x | (x << 8)) & 0x00ff_00ff;
+        x = (x | (x << 4)) & 0x0f0f_0f0f;
+        x = (x | (x << 2)) & 0x3333_3333;
+        (x | (x << 1)) & 0x5555_5555
+    };
+    let mut keyed: Vec<(u32, usize)> = targets
+        .iter()
+        .enumerate()
+        .map(|(i, z)| (spread(scale(0, z[0])) | (spread(scale(1, z[1])) << 1), i))
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, i)| i).collect()
 }

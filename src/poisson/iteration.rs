@@ -2,9 +2,9 @@
 //! history: what a scene steps, and what the convergence factors are
 //! measured from.
 
-use super::mesh::Field;
+use super::mesh::{Field, Mesh};
 use super::operator::{residual_norm, Work};
-use super::problems::error_norm;
+use super::problems::{error_norm, random_field};
 use super::solver::Solver;
 
 /// One iteration's measurements.
@@ -45,6 +45,13 @@ impl Iteration {
         let r = it.measure(0);
         it.history.push(r);
         it
+    }
+
+    /// The sweep view: Delta_h u = 0 from a random initial error, so the
+    /// iterate is the error field e^k = M^k e^0 (exact solution zero).
+    pub fn error_experiment(solver: Box<dyn Solver>, mesh: Mesh, seed: u64) -> Iteration {
+        let zero = Field::zeros(mesh);
+        Iteration::new(solver, random_field(mesh, seed), zero.clone(), Some(zero))
     }
 
     fn measure(&self, iteration: usize) -> Record {

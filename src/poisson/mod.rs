@@ -21,6 +21,7 @@
 
 pub mod convergence;
 pub mod iteration;
+pub mod iteration_matrix;
 pub mod mesh;
 pub mod multigrid;
 pub mod operator;

@@ -7,7 +7,7 @@ use super::multigrid::{Config, Cycle, Multigrid};
 use super::operator::Work;
 use super::relaxation::{red_black_consistent, Relaxation};
 use super::spectral::{DirichletDst, FftBackend, FreeSpace, PeriodicFft, Symbol};
-use super::theory::omega_optimal;
+use super::theory::{omega_optimal, omega_optimal_for, rho_jacobi_periodic};
 
 /// A solver of Delta_h u = f on one mesh.
 pub trait Solver {
@@ -74,7 +74,8 @@ impl SolverKind {
 /// The knobs shared by the solvers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// SOR's omega; None: the optimal 2 / (1 + sin(pi h)).
+    /// SOR's omega; None: the optimal one, 2 / (1 + sin(pi h)) on the
+    /// Dirichlet square, Young's formula with cos^2(pi/n) on the box.
     pub omega: Option<f64>,
     /// Multigrid's cycle shape, sweeps and smoother (the cycle kind is set
     /// by the solver: V, W, or V after full multigrid).
@@ -130,7 +131,11 @@ pub fn build(kind: SolverKind, mesh: Mesh, options: &Options) -> Result<Box<dyn 
         SolverKind::GaussSeidel => relax(Relaxation::gauss_seidel()),
         SolverKind::RedBlack => relax(Relaxation::red_black()),
         SolverKind::Sor => {
-            let omega = options.omega.unwrap_or_else(|| omega_optimal(mesh.h));
+            let optimal = match mesh.boundary {
+                Boundary::Periodic => omega_optimal_for(rho_jacobi_periodic(mesh.n)),
+                _ => omega_optimal(mesh.h),
+            };
+            let omega = options.omega.unwrap_or(optimal);
             if !(omega > 0.0 && omega < 2.0) {
                 return Err(format!("sor needs 0 < omega < 2 (got {omega})"));
             }

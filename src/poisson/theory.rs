@@ -21,6 +21,19 @@ pub fn omega_optimal(h: f64) -> f64 {
     2.0 / (1.0 + libm::sin(PI * h))
 }
 
+/// Young's optimal omega for a Jacobi radius mu: 2 / (1 + sqrt(1 - mu^2)).
+pub fn omega_optimal_for(mu: f64) -> f64 {
+    2.0 / (1.0 + libm::sqrt((1.0 - mu * mu).max(0.0)))
+}
+
+/// Jacobi's largest eigenvalue below 1 on the periodic box with h = L/n:
+/// the mode cos(2 pi x / L), (1 + cos(2 pi h / L)) / 2 = cos^2(pi h / L)
+/// (the constant mode, eigenvalue 1, is the null space).
+pub fn rho_jacobi_periodic(n: usize) -> f64 {
+    let c = libm::cos(PI / n as f64);
+    c * c
+}
+
 /// SOR's spectral radius at parameter omega (Young's formula with the
 /// Jacobi radius mu = cos(pi h)): for omega at or above the optimum,
 /// omega - 1; below it, the larger root of
