@@ -107,7 +107,7 @@ impl Mesh {
     pub fn coarser(&self) -> Option<Mesh> {
         match self.boundary {
             Boundary::Dirichlet if (self.n + 1).is_multiple_of(2) && self.n >= 3 => Some(Mesh {
-                n: (self.n + 1) / 2 - 1,
+                n: self.n.div_ceil(2) - 1,
                 h: 2.0 * self.h,
                 origin: [self.origin[0] + self.h, self.origin[1] + self.h],
                 ..*self

@@ -7,6 +7,7 @@
 //! - invert, then discretise: u = G * f with the free-space Green's
 //!   function, the convolution done as a quadrature by domain doubling
 //!   ((L^{-1})_h f_h), which needs no boundary data at all.
+//!
 //! The two differ at O(h^2): the inversion and the discretisation do not
 //! commute.
 

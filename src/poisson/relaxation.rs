@@ -65,16 +65,16 @@ impl Relaxation {
     /// A name after the notes: "jacobi", "gauss_seidel", "red_black", "sor".
     pub fn name(&self) -> &'static str {
         match *self {
-            Relaxation::Jacobi { omega } if omega == 1.0 => "jacobi",
+            Relaxation::Jacobi { omega: 1.0 } => "jacobi",
             Relaxation::Jacobi { .. } => "damped_jacobi",
             Relaxation::Sor {
-                omega,
+                omega: 1.0,
                 ordering: Ordering::Lexicographic,
-            } if omega == 1.0 => "gauss_seidel",
+            } => "gauss_seidel",
             Relaxation::Sor {
-                omega,
+                omega: 1.0,
                 ordering: Ordering::RedBlack,
-            } if omega == 1.0 => "red_black",
+            } => "red_black",
             Relaxation::Sor {
                 ordering: Ordering::RedBlack,
                 ..

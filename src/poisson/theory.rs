@@ -69,7 +69,7 @@ pub fn rate(rho: f64) -> f64 {
 pub fn rho_of(relaxation: &super::relaxation::Relaxation, h: f64) -> Option<f64> {
     use super::relaxation::Relaxation;
     match *relaxation {
-        Relaxation::Jacobi { omega } if omega == 1.0 => Some(rho_jacobi(h)),
+        Relaxation::Jacobi { omega: 1.0 } => Some(rho_jacobi(h)),
         Relaxation::Jacobi { .. } => None,
         Relaxation::Sor { omega, .. } => Some(rho_sor(h, omega)),
     }
@@ -79,8 +79,8 @@ pub fn rho_of(relaxation: &super::relaxation::Relaxation, h: f64) -> Option<f64>
 pub fn notes_rho_of(relaxation: &super::relaxation::Relaxation, n: usize) -> Option<f64> {
     use super::relaxation::Relaxation;
     match *relaxation {
-        Relaxation::Jacobi { omega } if omega == 1.0 => Some(notes_rho_jacobi(n)),
-        Relaxation::Sor { omega, .. } if omega == 1.0 => Some(notes_rho_gauss_seidel(n)),
+        Relaxation::Jacobi { omega: 1.0 } => Some(notes_rho_jacobi(n)),
+        Relaxation::Sor { omega: 1.0, .. } => Some(notes_rho_gauss_seidel(n)),
         _ => None,
     }
 }
