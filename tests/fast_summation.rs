@@ -199,8 +199,27 @@ fn treecode_with_a_gaussian_core_matches_the_regularised_direct_sum() {
 #[test]
 fn treecode_cost_grows_as_n_log_n() {
     let mut pts_cost = Vec::new();
+    let mut fmm_cost = Vec::new();
     for n in [1_000, 3_000, 10_000, 30_000, 100_000] {
         let (pts, qs) = mixed(n, 9);
+        let f = particle_lab::fast_summation::Fmm::new(
+            &pts,
+            &qs,
+            Params {
+                order: 6,
+                ..Params::default()
+            },
+        )
+        .expect("tree");
+        let fc = f.evaluate(&Smoothing::Point, false).counters;
+        println!(
+            "N {n:6}: fmm {} interactions (pp {}, m2l {}, l2p {})",
+            fc.interactions(),
+            fc.particle_particle,
+            fc.cell_cell,
+            fc.particle_cell
+        );
+        fmm_cost.push((n as f64, fc.interactions() as f64));
         let t = Treecode::new(&pts, &qs, Params::default()).expect("tree");
         let e = t.evaluate(&pts, &Smoothing::Point, false);
         let c = e.counters;
@@ -215,8 +234,13 @@ fn treecode_cost_grows_as_n_log_n() {
         pts_cost.push((n as f64, c.interactions() as f64));
     }
     let slope = log_log_slope(&pts_cost);
-    println!("fitted slope of interactions against N: {slope:.3}");
+    let fmm_slope = log_log_slope(&fmm_cost);
+    println!("fitted slope of interactions against N: treecode {slope:.3}, fmm {fmm_slope:.3}");
     assert!(slope < 1.3 && slope > 1.0, "slope {slope}");
+    assert!(
+        fmm_slope < 1.05 && fmm_slope < slope,
+        "fmm {fmm_slope} against treecode {slope}"
+    );
 }
 
 #[test]
@@ -283,4 +307,35 @@ fn bad_input_is_refused_with_the_parameter_named() {
     assert!(Treecode::new(&pts[..4], &qs, Params::default()).is_err());
     let empty = Treecode::new(&[], &[], Params::default()).expect("empty is fine");
     assert!(empty.evaluate(&[[0.0, 0.0]], &Smoothing::Point, true).field[0] == [0.0, 0.0]);
+}
+
+#[test]
+fn fmm_matches_the_direct_sum_and_its_error_falls_with_p() {
+    use particle_lab::fast_summation::Fmm;
+    let (pts, qs) = mixed(20_000, 6);
+    let reference = direct_sum(&pts, &qs, &pts, &Smoothing::Point, true);
+    let mut errors = Vec::new();
+    for order in [2, 4, 6, 8, 10, 12] {
+        let fmm = Fmm::new(
+            &pts,
+            &qs,
+            Params {
+                order,
+                ..Params::default()
+            },
+        )
+        .expect("tree");
+        let e = fmm.evaluate(&Smoothing::Point, true);
+        let err = e.relative_error(&reference);
+        let pot = e
+            .potential
+            .iter()
+            .zip(&reference.potential)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let c = e.counters;
+        println!("fmm theta 0.5 p {order:2}: field error {err:.3e}, potential max error {pot:.3e}, pp {} cc {}", c.particle_particle, c.cell_cell);
+        errors.push(err);
+    }
+    assert!(errors.windows(2).all(|w| w[1] < w[0]), "{errors:?}");
 }

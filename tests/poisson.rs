@@ -307,6 +307,44 @@ fn rapid_solvers_equal_the_multigrid_solution() {
     }
 }
 
+#[test]
+fn multigrid_and_the_sine_transform_agree_with_boundary_values() {
+    // The radial bump's free-space solution on [-1, 1]^2: nonzero
+    // Dirichlet values on every edge, n = 127 interior unknowns.
+    use particle_lab::poisson::problems::RadialBump;
+    let h = 2.0 / 128.0;
+    let mesh = Mesh {
+        n: 127,
+        h,
+        origin: [-1.0 + h, -1.0 + h],
+        boundary: particle_lab::poisson::Boundary::Dirichlet,
+    };
+    let exact = |x: f64, y: f64| RadialBump::u(libm::hypot(x, y));
+    let f = Field::from_fn(mesh, |x, y| RadialBump::f(libm::hypot(x, y)));
+    let mut start = Field::zeros(mesh);
+    start.set_boundary(exact);
+    let mut solutions = Vec::new();
+    for kind in [
+        SolverKind::Fft,
+        SolverKind::VCycle,
+        SolverKind::FullMultigrid,
+    ] {
+        let solver = build(kind, mesh, &Options::default()).expect("builds");
+        let mut it = Iteration::new(solver, start.clone(), f.clone(), None);
+        for _ in 0..if kind == SolverKind::Fft { 1 } else { 14 } {
+            it.step().expect("finite");
+        }
+        solutions.push(it.u);
+    }
+    for (k, u) in solutions.iter().enumerate().skip(1) {
+        let d = u.minus(&solutions[0]).max_abs() / solutions[0].max_abs();
+        println!("solver {k} against the sine transform, with boundary values: {d:.2e}");
+        assert!(d < 1e-11, "{d}");
+    }
+    let err = solutions[0].minus(&Field::from_fn(mesh, exact)).max_abs();
+    assert!(err < 2e-5, "discretisation error {err}");
+}
+
 /// Solves to a relative residual 1e-11 with `kind` (capped) and returns
 /// the error against the exact solution.
 fn converged_error(kind: SolverKind, p: &Manufactured) -> f64 {

@@ -13,12 +13,14 @@ pub struct Counters {
     pub particle_cell: u64,
     /// Cells opened (their children visited).
     pub cells_opened: u64,
+    /// Cell-cell multipole-to-local translations (the FMM's far field).
+    pub cell_cell: u64,
 }
 
 impl Counters {
-    /// All interactions, particle-particle and particle-cell.
+    /// All interactions: particle-particle, particle-cell and cell-cell.
     pub fn interactions(&self) -> u64 {
-        self.particle_particle + self.particle_cell
+        self.particle_particle + self.particle_cell + self.cell_cell
     }
 }
 

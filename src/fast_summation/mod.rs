@@ -11,17 +11,22 @@
 //! - `tree`, `multipole`, `treecode`: the quadtree (cells for drawing),
 //!   Greengard-Rokhlin expansions, the tree walk (and `trace`: which cells
 //!   one target opened).
+//! - `fmm`: the fast multipole method on the same tree and multipoles
+//!   (M2L by a dual-tree walk, L2L, L2P), O(N), sources = targets.
 //!
 //! The vortex scene calls `direct::direct_sum(&x, &gamma, &x, &kernel,
 //! false).velocity()` or `treecode::Treecode::new(&x, &gamma,
-//! params)?.evaluate(&x, &kernel, false).velocity()`.
+//! params)?.evaluate(&x, &kernel, false).velocity()` or
+//! `fmm::Fmm::new(&x, &gamma, params)?.evaluate(&kernel, false).velocity()`.
 
 pub mod direct;
+pub mod fmm;
 pub mod kernel;
 pub mod multipole;
 pub mod tree;
 pub mod treecode;
 
 pub use direct::{direct_sum, Counters, Evaluation};
+pub use fmm::Fmm;
 pub use kernel::{perpendicular, Kernel, Smoothing};
 pub use treecode::{Params, Treecode, Visit};

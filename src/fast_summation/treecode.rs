@@ -89,11 +89,12 @@ pub struct Treecode {
     pub expansions: Vec<Multipole>,
     /// Radius about the expansion centre holding each cell's particles.
     pub radii: Vec<f64>,
-    points: Vec<[f64; 2]>,
-    charges: Vec<f64>,
+    /// The sources in tree order.
+    pub(super) points: Vec<[f64; 2]>,
+    pub(super) charges: Vec<f64>,
     /// The walk's copy of the expansions: p coefficients per cell, in one
     /// run (no pointer per cell), and (max(s, R) / theta)^2 per cell.
-    flat: Vec<Complex>,
+    pub(super) flat: Vec<Complex>,
     open2: Vec<f64>,
 }
 

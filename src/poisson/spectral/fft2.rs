@@ -6,9 +6,12 @@
 //!
 //! Bits across targets: rustfft computes its twiddle factors with std's
 //! `cos`/`sin` (glibc natively, the `libm` port on wasm32), which differ in
-//! the last bit for some angles from length 32 up (1 of 32, 25 of 512 and
-//! 141 of 2048 twiddles here), so FFT solves agree between native and wasm
-//! to round-off, not bit for bit; see `tests/poisson.rs`. The scalar
+//! the last bit for some angles from length 32 up (glibc 2.36 against libm
+//! 0.2.16, x86_64: 0 of 16, 1 of 32, 25 of 512, 141 of 2048 twiddles), so FFT
+//! solves agree between native and wasm to round-off, not bit for bit (the
+//! size of such a difference: `simd_and_scalar_ffts_agree_to_round_off` in
+//! `tests/poisson.rs`, 6e-16 relative). Parity digests of runs that use an
+//! FFT must round before hashing or be computed per target. The scalar
 //! planner is the default because it runs the same algorithm on every
 //! target (the SIMD planners pick AVX/SSE butterflies natively, with fused
 //! multiply-adds, and rustfft's `wasm_simd` feature is off).
