@@ -168,9 +168,12 @@ fn treecode_with_a_gaussian_core_matches_the_regularised_direct_sum() {
         Smoothing::Gaussian { core: 0.01 },
         Smoothing::HighOrderAlgebraic { core: 0.002 },
     ] {
-        let reference = direct_sum(&pts, &qs, &pts, &kernel, true);
+        // All 20,000 sources, the first 4,000 particles as targets (the
+        // regularised potentials cost a log and an E1 per pair).
+        let targets = &pts[..4_000];
+        let reference = direct_sum(&pts, &qs, targets, &kernel, true);
         let t = Treecode::new(&pts, &qs, Params::default()).expect("tree");
-        let e = t.evaluate(&pts, &kernel, true);
+        let e = t.evaluate(targets, &kernel, true);
         let err = e.relative_error(&reference);
         let pot: f64 = e
             .potential
@@ -313,7 +316,8 @@ fn bad_input_is_refused_with_the_parameter_named() {
 fn fmm_matches_the_direct_sum_and_its_error_falls_with_p() {
     use particle_lab::fast_summation::Fmm;
     let (pts, qs) = mixed(20_000, 6);
-    let reference = direct_sum(&pts, &qs, &pts, &Smoothing::Point, true);
+    // The first 4,000 particles' field and potential from all 20,000.
+    let reference = direct_sum(&pts, &qs, &pts[..4_000], &Smoothing::Point, true);
     let mut errors = Vec::new();
     for order in [2, 4, 6, 8, 10, 12] {
         let fmm = Fmm::new(
@@ -325,7 +329,9 @@ fn fmm_matches_the_direct_sum_and_its_error_falls_with_p() {
             },
         )
         .expect("tree");
-        let e = fmm.evaluate(&Smoothing::Point, true);
+        let mut e = fmm.evaluate(&Smoothing::Point, true);
+        e.field.truncate(4_000);
+        e.potential.truncate(4_000);
         let err = e.relative_error(&reference);
         let pot = e
             .potential

@@ -42,6 +42,12 @@ impl Work {
     }
 }
 
+/// Delta_h u at stored index i (row stride s).
+#[inline]
+fn stencil(d: &[f64], i: usize, s: usize, inv_h2: f64) -> f64 {
+    (d[i - 1] + d[i + 1] + d[i - s] + d[i + s] - 4.0 * d[i]) * inv_h2
+}
+
 /// Delta_h u at every unknown, into `out` (same mesh). A periodic `u`
 /// must be wrapped (every solver keeps its fields wrapped).
 pub fn apply_laplacian(u: &Field, out: &mut Field, work: &mut Work) {
@@ -51,8 +57,7 @@ pub fn apply_laplacian(u: &Field, out: &mut Field, work: &mut Work) {
     for j in 1..=n {
         let row = j * s;
         for i in row + 1..=row + n {
-            let d = &u.data;
-            out.data[i] = (d[i - 1] + d[i + 1] + d[i - s] + d[i + s] - 4.0 * d[i]) * inv_h2;
+            out.data[i] = stencil(&u.data, i, s, inv_h2);
         }
     }
     out.wrap();
@@ -67,9 +72,7 @@ pub fn residual(u: &Field, f: &Field, r: &mut Field, work: &mut Work) {
     for j in 1..=n {
         let row = j * s;
         for i in row + 1..=row + n {
-            let d = &u.data;
-            let lap = (d[i - 1] + d[i + 1] + d[i - s] + d[i + s] - 4.0 * d[i]) * inv_h2;
-            r.data[i] = f.data[i] - lap;
+            r.data[i] = f.data[i] - stencil(&u.data, i, s, inv_h2);
         }
     }
     if m.boundary == Boundary::Periodic {
