@@ -3,12 +3,14 @@
 //! runs in a browser; only `web` touches the browser.
 
 pub mod bench;
+pub mod fast_summation;
 pub mod integrators;
 pub mod kernels;
 pub mod lyapunov;
 pub mod md;
 pub mod numerics;
 pub mod page;
+pub mod poisson;
 pub mod problems;
 pub mod remeshing;
 pub mod render;
