@@ -3,6 +3,7 @@
 //! runs in a browser; only `web` touches the browser.
 
 pub mod bench;
+pub mod diffusion;
 pub mod integrators;
 pub mod kernels;
 pub mod lyapunov;

@@ -30,7 +30,7 @@ impl Grid {
     }
 
     /// The mesh nodes within the kernel's support of x, with their weights.
-    fn weights(&self, kernel: Kernel, x: f64) -> impl Iterator<Item = (usize, f64)> + '_ {
+    pub fn weights(&self, kernel: Kernel, x: f64) -> impl Iterator<Item = (usize, f64)> + '_ {
         let s = (x - self.origin) / self.h;
         let reach = kernel.support().ceil() as i64;
         let base = s.floor() as i64;

@@ -1,0 +1,203 @@
+//! Smoothed particle derivatives (notes sec.3.1): the derivative of the
+//! smoothed field is the field smoothed with the kernel's derivative (eq.
+//! 57), discretised over the particles.
+//!
+//! - raw: grad c_i = sum_j V_j c_j grad zeta_eps(x_i - x_j) (eq. 57 by the
+//!   mid-point rule); the quadrature of int grad zeta = 0 is not zero on
+//!   disordered particles, so a constant field gets a gradient;
+//! - difference: eq. 59, sum_j V_j (c_j - c_i) grad zeta_eps(x_i - x_j),
+//!   which vanishes for a constant field;
+//! - corrected: eq. 59 multiplied by the inverse of
+//!   M_i = sum_j V_j grad zeta_eps(x_i - x_j) (x_j - x_i)^T, which makes it
+//!   exact for every linear field (first-order consistent), on disordered
+//!   particles and at the edge of the set alike: the corrected gradient of
+//!   Bonet and Lok (Comput. Methods Appl. Mech. Engrg. 180:97-115, 1999).
+//!
+//! [`SmoothedLaplacian`] is the notes' "alternative approach" to diffusion,
+//! lap c ~ sum_j Gamma_j lap zeta_eps(x - x_j): not conservative.
+
+use super::kernel::{check_cutoff, Gaussian};
+use super::neighbours::CellList;
+use super::particles::{ParticleSet, Point};
+use super::{Cost, Laplacian};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GradientForm {
+    Raw,
+    Difference,
+    Corrected,
+}
+
+impl GradientForm {
+    pub const ALL: [GradientForm; 3] = [
+        GradientForm::Raw,
+        GradientForm::Difference,
+        GradientForm::Corrected,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            GradientForm::Raw => "raw",
+            GradientForm::Difference => "difference",
+            GradientForm::Corrected => "corrected",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            GradientForm::Raw => "raw (eq. 57)",
+            GradientForm::Difference => "difference (eq. 59)",
+            GradientForm::Corrected => "corrected (Bonet & Lok)",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<GradientForm> {
+        GradientForm::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// Smoothed gradients at every particle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gradients {
+    pub values: Vec<Point>,
+    /// Particles whose correction matrix was singular (neighbours all on
+    /// one line, or none): they keep the difference form.
+    pub singular: usize,
+    /// Kernel gradients per particle (each pair's serves both particles).
+    pub kernel_evaluations: f64,
+}
+
+/// The smoothed gradient of the values c (one per particle) in `form`.
+pub fn gradient(
+    set: &ParticleSet,
+    c: &[f64],
+    eps: f64,
+    cutoff: f64,
+    form: GradientForm,
+) -> Result<Gradients, String> {
+    if c.len() != set.len() {
+        return Err(format!("{} values for {} particles", c.len(), set.len()));
+    }
+    let kernel = Gaussian::new(set.dim, eps)?;
+    let cells = CellList::new(set, kernel.reach(check_cutoff(cutoff)?))?;
+    let n = set.len();
+    let v = &set.volume;
+    let mut grad = vec![[0.0; 2]; n];
+    let mut m = vec![[[0.0; 2]; 2]; n];
+    let mut pairs = 0usize;
+    cells.for_each_pair(set, |i, j, d, r2| {
+        pairs += 1;
+        let g = kernel.grad_zeta(d, r2); // grad zeta_eps(x_i - x_j); minus it for j
+        let (wi, wj) = match form {
+            GradientForm::Raw => (v[j] * c[j], -v[i] * c[i]),
+            _ => (v[j] * (c[j] - c[i]), v[i] * (c[j] - c[i])),
+        };
+        for k in 0..2 {
+            grad[i][k] += wi * g[k];
+            grad[j][k] += wj * g[k];
+            for l in 0..2 {
+                // (x_j - x_i) = -d for i; for j, (-g) (x_i - x_j) = -g d.
+                m[i][k][l] -= v[j] * g[k] * d[l];
+                m[j][k][l] -= v[i] * g[k] * d[l];
+            }
+        }
+    });
+    let mut singular = 0;
+    if form == GradientForm::Corrected {
+        for (gi, mi) in grad.iter_mut().zip(&m) {
+            match solve(set.dim, mi, *gi) {
+                Some(s) => *gi = s,
+                None => singular += 1,
+            }
+        }
+    }
+    Ok(Gradients {
+        values: grad,
+        singular,
+        kernel_evaluations: 2.0 * pairs as f64 / n.max(1) as f64,
+    })
+}
+
+/// M^-1 b for the 1x1 or 2x2 correction matrix, None if it is singular.
+fn solve(dim: usize, m: &[[f64; 2]; 2], b: Point) -> Option<Point> {
+    if dim == 1 {
+        let a = m[0][0];
+        return (a.is_finite() && a.abs() > 1e-12).then(|| [b[0] / a, 0.0]);
+    }
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let scale = m[0][0].abs() * m[1][1].abs() + m[0][1].abs() * m[1][0].abs();
+    if !(det.is_finite() && det.abs() > 1e-12 * scale && scale > 0.0) {
+        return None;
+    }
+    Some([
+        (m[1][1] * b[0] - m[0][1] * b[1]) / det,
+        (m[0][0] * b[1] - m[1][0] * b[0]) / det,
+    ])
+}
+
+/// The notes' non-conservative alternative to PSE (end of sec.3.2):
+/// lap c_i = sum_j V_j c_j lap zeta_eps(x_i - x_j), the self term included,
+/// so out_i = V_i sum_j Gamma_j lap zeta_eps(x_i - x_j). On disordered
+/// particles sum_i V_i lap zeta_eps(x_i - x_j) != 0 and the total strength
+/// drifts; the operator is not sign-definite either.
+#[derive(Clone, Debug)]
+pub struct SmoothedLaplacian {
+    volume: Vec<f64>,
+    pairs: Vec<(u32, u32)>,
+    weight: Vec<f64>,
+    self_weight: f64,
+}
+
+impl SmoothedLaplacian {
+    pub fn new(set: &ParticleSet, eps: f64, cutoff: f64) -> Result<Self, String> {
+        let kernel = Gaussian::new(set.dim, eps)?;
+        let cells = CellList::new(set, kernel.reach(check_cutoff(cutoff)?))?;
+        let mut pairs = Vec::new();
+        let mut weight = Vec::new();
+        cells.for_each_pair(set, |i, j, _, r2| {
+            pairs.push((i as u32, j as u32));
+            weight.push(kernel.laplacian_zeta(r2));
+        });
+        Ok(SmoothedLaplacian {
+            volume: set.volume.clone(),
+            pairs,
+            weight,
+            self_weight: kernel.laplacian_zeta(0.0),
+        })
+    }
+}
+
+impl Laplacian for SmoothedLaplacian {
+    fn name(&self) -> &'static str {
+        super::build::Method::Sph.name()
+    }
+
+    fn len(&self) -> usize {
+        self.volume.len()
+    }
+
+    fn volumes(&self) -> &[f64] {
+        &self.volume
+    }
+
+    fn apply(&mut self, gamma: &[f64], out: &mut [f64]) {
+        for (o, g) in out.iter_mut().zip(gamma) {
+            *o = self.self_weight * g;
+        }
+        for (&(i, j), &w) in self.pairs.iter().zip(&self.weight) {
+            let (i, j) = (i as usize, j as usize);
+            out[i] += w * gamma[j];
+            out[j] += w * gamma[i];
+        }
+        for (o, v) in out.iter_mut().zip(&self.volume) {
+            *o *= v;
+        }
+    }
+
+    fn cost(&self) -> Cost {
+        Cost {
+            kernel_evaluations: 1.0 + 2.0 * self.pairs.len() as f64 / self.len().max(1) as f64,
+            ..Cost::default()
+        }
+    }
+}

@@ -1,0 +1,257 @@
+//! What a scene drives: a [`DiffusionMethod`] steps, says where it knows the
+//! field (its [`Samples`]), what a step costs, what it conserves, and, for
+//! the deterministic methods, where the explicit step limit is.
+//! [`Deterministic`] is any [`Laplacian`] stepped by an explicit scheme.
+
+use super::exact::Problem;
+use super::explicit::{Scheme, Stepper};
+use super::norms;
+use super::particles::{ParticleSet, Point};
+use super::spectrum::{power_iteration, Spectrum};
+use super::{Cost, Laplacian};
+
+/// A run is reported diverged once ||c|| (volume-weighted L2) has grown by
+/// this factor: for the heat equation it never grows, and neither does a
+/// stable step of a self-adjoint, negative semi-definite operator.
+pub const BLOW_UP: f64 = 1e6;
+
+/// Power iteration: iterations at most, and the residual that stops it.
+pub const SPECTRUM_ITERATIONS: usize = 3000;
+pub const SPECTRUM_TOLERANCE: f64 = 1e-8;
+
+/// Points where a method knows the field, their volumes and its values.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Samples {
+    pub x: Vec<Point>,
+    pub volume: Vec<f64>,
+    pub value: Vec<f64>,
+}
+
+impl Samples {
+    /// The exact field at the samples at time t, None where it has no value.
+    pub fn exact(&self, problem: &Problem, t: f64, nu: f64) -> Option<Vec<f64>> {
+        self.x.iter().map(|&x| problem.value(x, t, nu)).collect()
+    }
+
+    /// The relative L2 error against the exact field at time t.
+    pub fn relative_l2(&self, problem: &Problem, t: f64, nu: f64) -> Option<f64> {
+        norms::relative_l2(&self.volume, &self.value, &self.exact(problem, t, nu)?)
+    }
+}
+
+/// The step limit of an explicit scheme on a deterministic method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepLimit {
+    /// The largest stable dt: scheme limit / (nu |lambda|max).
+    pub dt: f64,
+    /// The power iteration's estimate of |lambda|max it comes from.
+    pub spectrum: Spectrum,
+    pub scheme: Scheme,
+}
+
+pub trait DiffusionMethod {
+    fn name(&self) -> &'static str;
+    fn dim(&self) -> usize;
+    /// One step; Err(reason) once the run has blown up.
+    fn step(&mut self) -> Result<(), String>;
+    fn time(&self) -> f64;
+    fn steps(&self) -> u64;
+    fn dt(&self) -> f64;
+    fn nu(&self) -> f64;
+    fn particles(&self) -> usize;
+    fn samples(&self) -> Samples;
+    /// Total strength sum Gamma.
+    fn mass(&self) -> f64;
+    /// sum Gamma |x|^2.
+    fn second_moment(&self) -> f64;
+    /// The work of one step, per particle.
+    fn cost_per_step(&self) -> Cost;
+    /// The explicit step limit, for the methods that have one.
+    fn step_limit(&mut self) -> Option<StepLimit>;
+    /// The relative L2 error against `problem` now.
+    fn error(&self, problem: &Problem) -> Option<f64> {
+        self.samples().relative_l2(problem, self.time(), self.nu())
+    }
+}
+
+/// A deterministic operator on fixed particles, stepped explicitly.
+pub struct Deterministic {
+    set: ParticleSet,
+    op: Box<dyn Laplacian>,
+    gamma: Vec<f64>,
+    stepper: Stepper,
+    nu: f64,
+    dt: f64,
+    t: f64,
+    steps: u64,
+    norm0: f64,
+    spectrum: Option<Spectrum>,
+}
+
+impl Deterministic {
+    pub fn new(
+        set: ParticleSet,
+        op: Box<dyn Laplacian>,
+        gamma: Vec<f64>,
+        scheme: Scheme,
+        nu: f64,
+        dt: f64,
+    ) -> Result<Deterministic, String> {
+        if gamma.len() != set.len() || op.len() != set.len() {
+            return Err(format!(
+                "{} strengths and an operator on {} particles for {} particles",
+                gamma.len(),
+                op.len(),
+                set.len()
+            ));
+        }
+        if !(nu.is_finite() && nu > 0.0) {
+            return Err(format!("viscosity nu must be a positive number, got {nu}"));
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(format!("time step dt must be a positive number, got {dt}"));
+        }
+        let mut d = Deterministic {
+            stepper: Stepper::new(scheme, set.len()),
+            set,
+            op,
+            gamma,
+            nu,
+            dt,
+            t: 0.0,
+            steps: 0,
+            norm0: 0.0,
+            spectrum: None,
+        };
+        d.norm0 = d.norm();
+        Ok(d)
+    }
+
+    pub fn gamma(&self) -> &[f64] {
+        &self.gamma
+    }
+
+    pub fn set(&self) -> &ParticleSet {
+        &self.set
+    }
+
+    pub fn scheme(&self) -> Scheme {
+        self.stepper.scheme
+    }
+
+    pub fn operator(&mut self) -> &mut dyn Laplacian {
+        self.op.as_mut()
+    }
+
+    /// c_p = Gamma_p / V_p.
+    pub fn values(&self) -> Vec<f64> {
+        self.gamma
+            .iter()
+            .zip(&self.set.volume)
+            .map(|(g, v)| g / v)
+            .collect()
+    }
+
+    /// ||c|| = sqrt(sum V c^2) = sqrt(sum Gamma^2 / V).
+    pub fn norm(&self) -> f64 {
+        let s: f64 = self
+            .gamma
+            .iter()
+            .zip(&self.set.volume)
+            .map(|(g, v)| g * g / v)
+            .sum();
+        libm::sqrt(s)
+    }
+
+    /// |lambda|max of the operator by power iteration (computed once).
+    pub fn spectrum(&mut self) -> Spectrum {
+        if let Some(s) = self.spectrum {
+            return s;
+        }
+        let s = power_iteration(self.op.as_mut(), SPECTRUM_ITERATIONS, SPECTRUM_TOLERANCE, 1);
+        self.spectrum = Some(s);
+        s
+    }
+
+    fn diverged(&mut self) -> String {
+        let limit = self.step_limit_now();
+        format!(
+            "||c|| grew {BLOW_UP:.0e}-fold: nu dt |lambda|max = {:.4} is past {}'s stability limit {:.4} (dt <= {:.4e})",
+            self.nu * self.dt * limit.spectrum.radius,
+            self.stepper.scheme.name(),
+            self.stepper.scheme.real_axis_limit(),
+            limit.dt
+        )
+    }
+
+    fn step_limit_now(&mut self) -> StepLimit {
+        let spectrum = self.spectrum();
+        let scheme = self.stepper.scheme;
+        StepLimit {
+            dt: spectrum.step_limit(scheme, self.nu),
+            spectrum,
+            scheme,
+        }
+    }
+}
+
+impl DiffusionMethod for Deterministic {
+    fn name(&self) -> &'static str {
+        self.op.name()
+    }
+    fn dim(&self) -> usize {
+        self.set.dim
+    }
+
+    fn step(&mut self) -> Result<(), String> {
+        self.stepper
+            .step(self.op.as_mut(), self.nu * self.dt, &mut self.gamma);
+        self.steps += 1;
+        self.t = self.steps as f64 * self.dt;
+        let n = self.norm();
+        if !n.is_finite() || n > BLOW_UP * self.norm0.max(f64::MIN_POSITIVE) {
+            return Err(self.diverged());
+        }
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+    fn steps(&self) -> u64 {
+        self.steps
+    }
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+    fn nu(&self) -> f64 {
+        self.nu
+    }
+    fn particles(&self) -> usize {
+        self.set.len()
+    }
+
+    fn samples(&self) -> Samples {
+        Samples {
+            x: self.set.x.clone(),
+            volume: self.set.volume.clone(),
+            value: self.values(),
+        }
+    }
+
+    fn mass(&self) -> f64 {
+        norms::mass(&self.gamma)
+    }
+
+    fn second_moment(&self) -> f64 {
+        norms::second_moment(&self.set.x, &self.gamma)
+    }
+
+    fn cost_per_step(&self) -> Cost {
+        self.op.cost().scale(self.stepper.scheme.stages() as f64)
+    }
+
+    fn step_limit(&mut self) -> Option<StepLimit> {
+        Some(self.step_limit_now())
+    }
+}
