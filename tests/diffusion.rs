@@ -242,6 +242,12 @@ fn particle_mesh_diffusion_is_second_order_in_h() {
 
 #[test]
 fn pse_conserves_mass_to_round_off_where_the_sph_laplacian_does_not() {
+    // On the lattice (eps = h) the second moment grows at the rate of the
+    // lattice sum of eta's second moment, which Poisson summation puts at
+    // 2 d nu M (1 + 2 (1 - 2 pi^2) e^(-pi^2)) (1 + 2 e^(-pi^2)) = 0.99816 of
+    // the continuum's: the overlap term that eps = h still carries.
+    let e = libm::exp(-PI * PI);
+    let predicted = (1.0 + 2.0 * (1.0 - 2.0 * PI * PI) * e) * (1.0 + 2.0 * e);
     for disorder in [0.0, 0.5] {
         let drift = |method: Method| {
             let config = Config {
@@ -251,11 +257,23 @@ fn pse_conserves_mass_to_round_off_where_the_sph_laplacian_does_not() {
                 ..Config::default()
             };
             let mut m = build(&config).expect("valid");
-            let m0 = m.mass();
+            let (m0, s0) = (m.mass(), m.second_moment());
             let mut worst: f64 = 0.0;
             for _ in 0..200 {
                 m.step().expect("stable");
                 worst = worst.max((m.mass() - m0).abs() / m0);
+            }
+            // d/dt sum Gamma |x|^2 = 2 d nu M.
+            let growth = (m.second_moment() - s0) / (4.0 * m.time() * m0);
+            println!(
+                "  {} disorder {disorder}: second-moment growth / (2 d nu M t) = {growth:.6}",
+                method.name()
+            );
+            if method == Method::Pse && disorder == 0.0 {
+                assert!(
+                    (growth - predicted).abs() < 1e-5,
+                    "{growth} against {predicted}"
+                );
             }
             worst
         };
@@ -325,5 +343,43 @@ fn explicit_pse_step_limit_is_where_the_spectrum_says() {
             x_s / lattice / 0.01
         );
         assert!(diverged.is_some(), "{} did not diverge", scheme.name());
+    }
+}
+
+#[test]
+fn one_dimensional_heat_problems_converge_at_second_order() {
+    for name in ["gaussian", "point", "step"] {
+        for method in [Method::Pse, Method::ParticleMesh] {
+            let points: Vec<(f64, f64)> = [0.1, 0.05, 0.025]
+                .iter()
+                .map(|&h| {
+                    let config = Config {
+                        problem: Problem::from_name(name, 1).expect("known"),
+                        method,
+                        h,
+                        overlap: 2.0,
+                        half_width: 8.0,
+                        ..Config::default()
+                    };
+                    let scale = if method == Method::Pse {
+                        config.eps()
+                    } else {
+                        h
+                    };
+                    (h, error_at(config, 0.25, 0.25, scale))
+                })
+                .collect();
+            let slope = log_log_slope(&points);
+            println!(
+                "1-D {name}, {}: {}; slope {slope:.3}",
+                method.name(),
+                pairs(&points)
+            );
+            assert!(
+                (slope - 2.0).abs() <= 0.15,
+                "{name}, {}: {slope}",
+                method.name()
+            );
+        }
     }
 }

@@ -193,3 +193,117 @@ pub fn build(config: &Config) -> Result<Box<dyn DiffusionMethod>, String> {
         config.dt,
     )?))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn small(method: Method) -> Config {
+        Config {
+            method,
+            h: 0.25,
+            half_width: 3.0,
+            walkers: 2000,
+            ..Config::default()
+        }
+    }
+
+    #[test]
+    fn every_method_builds_steps_and_reports_its_cost() {
+        for method in Method::ALL {
+            let mut m = build(&small(method)).expect("valid");
+            assert_eq!(m.name(), method.name());
+            for _ in 0..3 {
+                m.step().expect("stable");
+            }
+            assert!((m.time() - 0.0075).abs() < 1e-15);
+            let samples = m.samples();
+            assert_eq!(samples.x.len(), samples.value.len());
+            assert!(m
+                .error(&small(method).problem)
+                .is_some_and(|e| e.is_finite()));
+            let cost = m.cost_per_step();
+            match method {
+                // eps = h, reach 4h: 44 neighbours inside the set, 4 stages.
+                Method::Pse | Method::Sph => {
+                    assert!((100.0..180.0).contains(&cost.kernel_evaluations))
+                }
+                Method::ParticleMesh => {
+                    assert!(cost.interpolation_weights >= 8.0 && cost.stencil_operations > 20.0)
+                }
+                Method::RandomWalk => assert_eq!(cost.random_numbers, 2.0),
+            }
+            assert_eq!(m.step_limit().is_some(), method != Method::RandomWalk);
+        }
+    }
+
+    #[test]
+    fn same_seed_same_walk_and_bad_values_are_named() {
+        let run = |seed: u64| {
+            let mut c = small(Method::RandomWalk);
+            c.seed = seed;
+            let mut m = build(&c).expect("valid");
+            for _ in 0..5 {
+                m.step().expect("a walk");
+            }
+            m.samples().value
+        };
+        assert_eq!(run(3), run(3));
+        assert_ne!(run(3), run(4));
+        let bad = [
+            (
+                Config {
+                    overlap: 0.1,
+                    ..small(Method::Pse)
+                },
+                "overlap",
+            ),
+            (
+                Config {
+                    walkers: 0,
+                    ..small(Method::RandomWalk)
+                },
+                "walkers",
+            ),
+            (
+                Config {
+                    dt: -1.0,
+                    ..small(Method::Pse)
+                },
+                "dt",
+            ),
+            (
+                Config {
+                    nu: f64::NAN,
+                    ..small(Method::ParticleMesh)
+                },
+                "nu",
+            ),
+            (
+                Config {
+                    disorder: 0.9,
+                    ..small(Method::Sph)
+                },
+                "disorder",
+            ),
+            (
+                Config {
+                    cutoff: 1.0,
+                    ..small(Method::Pse)
+                },
+                "cutoff",
+            ),
+            (
+                Config {
+                    h: 0.0,
+                    ..small(Method::Pse)
+                },
+                "spacing",
+            ),
+        ];
+        for (c, word) in bad {
+            let e = build(&c).err().expect("an error");
+            assert!(e.contains(word), "{e}");
+        }
+    }
+}

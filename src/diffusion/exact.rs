@@ -229,3 +229,134 @@ impl Wave {
         ]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ALL: [Problem; 6] = [
+        Problem::Gaussian {
+            dim: 1,
+            mass: 2.0,
+            a0: 0.7,
+        },
+        Problem::Gaussian {
+            dim: 2,
+            mass: 1.0,
+            a0: 1.0,
+        },
+        Problem::Point { dim: 1, mass: 1.0 },
+        Problem::Step {
+            dim: 1,
+            level: 1.5,
+            half_width: 1.0,
+        },
+        Problem::Step {
+            dim: 2,
+            level: 1.0,
+            half_width: 0.5,
+        },
+        Problem::LambOseen {
+            circulation: 3.0,
+            a0: 1.0,
+        },
+    ];
+
+    /// Midpoint sums of c and |x|^2 c over |x_k| < 12, spacing q.
+    fn moments(p: &Problem, t: f64, nu: f64, q: f64) -> (f64, f64) {
+        let n = (12.0 / q) as i64;
+        let ys: Vec<f64> = if p.dim() == 2 {
+            (-n..n).map(|j| (j as f64 + 0.5) * q).collect()
+        } else {
+            vec![0.0]
+        };
+        let w = q.powi(p.dim() as i32);
+        let (mut m0, mut m2) = (0.0, 0.0);
+        for &y in &ys {
+            for i in -n..n {
+                let x = [(i as f64 + 0.5) * q, y];
+                let c = p.value(x, t, nu).expect("t > 0");
+                m0 += w * c;
+                m2 += w * c * (x[0] * x[0] + x[1] * x[1]);
+            }
+        }
+        (m0, m2)
+    }
+
+    #[test]
+    fn solutions_keep_their_mass_spread_as_the_heat_equation_and_solve_it() {
+        let (nu, t) = (0.3, 0.4);
+        for p in ALL {
+            let (m0, m2) = moments(&p, t, nu, 0.02);
+            assert!((m0 / p.mass() - 1.0).abs() < 1e-4, "{} mass {m0}", p.name());
+            assert!(
+                (m2 / p.second_moment(t, nu) - 1.0).abs() < 1e-3,
+                "{} m2 {m2}",
+                p.name()
+            );
+            // dc/dt = nu lap c by centred differences at a few points.
+            for x in [[0.3, -0.2], [1.1, 0.4], [-0.6, 0.9]] {
+                let x = if p.dim() == 1 { [x[0], 0.0] } else { x };
+                let (d, e) = (1e-3, 1e-4);
+                let c = |x: Point, t: f64| p.value(x, t, nu).expect("t > 0");
+                let dt = (c(x, t + e) - c(x, t - e)) / (2.0 * e);
+                let mut lap = 0.0;
+                for k in 0..p.dim() {
+                    let (mut a, mut b) = (x, x);
+                    a[k] += d;
+                    b[k] -= d;
+                    lap += (c(a, t) - 2.0 * c(x, t) + c(b, t)) / (d * d);
+                }
+                assert!(
+                    (dt - nu * lap).abs() < 1e-5 * (1.0 + dt.abs()),
+                    "{} at {x:?}: {dt} {}",
+                    p.name(),
+                    nu * lap
+                );
+            }
+        }
+        assert_eq!(
+            Problem::Point { dim: 2, mass: 1.0 }.value([0.0, 0.0], 0.0, 1.0),
+            None
+        );
+        let step = Problem::Step {
+            dim: 1,
+            level: 2.0,
+            half_width: 1.0,
+        };
+        assert_eq!(step.value([1.0, 0.0], 0.0, 1.0), Some(1.0));
+        assert_eq!(step.value([0.5, 0.0], 0.0, 1.0), Some(2.0));
+    }
+
+    #[test]
+    fn lamb_oseen_velocity_carries_the_enclosed_circulation() {
+        // REFERENCE: u_theta = Gamma/(2 pi r) (1 - e^(-r^2/(4 nu t))), so the
+        // circulation 2 pi r u_theta is the vorticity inside r.
+        let p = Problem::LambOseen {
+            circulation: 2.0,
+            a0: 1.0,
+        };
+        let (nu, t) = (0.5, 0.5);
+        let a2 = 1.0 + 4.0 * nu * t;
+        for r in [1e-4, 0.3, 1.0, 2.5] {
+            let u = p.velocity([r * 0.6, r * 0.8], t, nu).expect("a vortex");
+            let speed = libm::sqrt(u[0] * u[0] + u[1] * u[1]);
+            let enclosed = -2.0 * libm::expm1(-r * r / a2);
+            assert!(
+                (2.0 * PI * r * speed / enclosed - 1.0).abs() < 1e-12,
+                "r = {r}"
+            );
+            assert!((u[0] * 0.6 + u[1] * 0.8).abs() < 1e-15 * speed.max(1.0));
+        }
+        assert_eq!(p.velocity([0.0, 0.0], t, nu), Some([0.0, 0.0]));
+        assert_eq!(
+            Problem::from_name("lamb_oseen", 2),
+            Ok(Problem::LambOseen {
+                circulation: 1.0,
+                a0: 1.0
+            })
+        );
+        assert!(Problem::from_name("lamb_oseen", 1).is_err());
+        assert!(Problem::from_name("vortex", 2).is_err_and(|e| e.contains("gaussian")));
+    }
+}

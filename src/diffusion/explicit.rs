@@ -123,3 +123,63 @@ impl Stepper {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diffusion::{Cost, Laplacian};
+
+    /// L = -a on one particle of unit volume.
+    struct Decay(f64, [f64; 1]);
+
+    impl Laplacian for Decay {
+        fn name(&self) -> &'static str {
+            "decay"
+        }
+        fn len(&self) -> usize {
+            1
+        }
+        fn volumes(&self) -> &[f64] {
+            &self.1
+        }
+        fn apply(&mut self, gamma: &[f64], out: &mut [f64]) {
+            out[0] = -self.0 * gamma[0];
+        }
+        fn cost(&self) -> Cost {
+            Cost::default()
+        }
+    }
+
+    #[test]
+    fn schemes_step_with_their_stability_polynomials_and_limits() {
+        // REFERENCE.md: real-axis intercepts -2 (Euler, RK2), -2.78529356341 (RK4).
+        let want = [2.0, 2.0, 2.78529356341];
+        for (s, w) in Scheme::ALL.iter().zip(want) {
+            assert!(
+                (s.real_axis_limit() - w).abs() < 1e-9,
+                "{}: {}",
+                s.name(),
+                s.real_axis_limit()
+            );
+        }
+        for s in Scheme::ALL {
+            let z = -0.7;
+            let mut op = Decay(1.0, [1.0]);
+            let mut stepper = Stepper::new(s, 1);
+            let mut g = [1.0];
+            stepper.step(&mut op, -z, &mut g);
+            let r = match s {
+                Scheme::Euler => 1.0 + z,
+                Scheme::Rk2 => 1.0 + z + z * z / 2.0,
+                Scheme::Rk4 => 1.0 + z + z * z / 2.0 + z.powi(3) / 6.0 + z.powi(4) / 24.0,
+            };
+            assert!(
+                (g[0] - r).abs() < 1e-15,
+                "{}: {} against {r}",
+                s.name(),
+                g[0]
+            );
+            assert_eq!(Scheme::from_name(s.name()), Some(s));
+        }
+    }
+}

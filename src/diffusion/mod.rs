@@ -42,7 +42,7 @@ pub use pse::ParticleStrengthExchange;
 pub use random_walk::RandomWalk;
 pub use spectrum::{power_iteration, Spectrum};
 pub use sph::{GradientForm, SmoothedLaplacian};
-pub use state::{Deterministic, DiffusionMethod, Samples};
+pub use state::{Clock, Deterministic, DiffusionMethod, Samples, StepLimit};
 
 /// The work of one application of an operator, per particle (the notes'
 /// sec.3.3 comparison: ~125 kernel evaluations per particle for PSE in

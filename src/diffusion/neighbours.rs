@@ -196,3 +196,62 @@ fn bounding_box(set: &ParticleSet) -> (Point, Point) {
     }
     (lo, extent)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every pair i < j within the reach, by testing all of them.
+    fn brute(set: &ParticleSet, reach: f64) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        for i in 0..set.len() {
+            for j in i + 1..set.len() {
+                let d = set.domain.separation(set.dim, set.x[i], set.x[j]);
+                if d[0] * d[0] + d[1] * d[1] < reach * reach {
+                    out.push((i, j));
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn cell_list_finds_exactly_the_pairs_within_reach() {
+        // Open and periodic, 1-D and 2-D, wide and narrow reach (periodic
+        // boxes with fewer than three cells per axis included).
+        for (dim, n, periodic, reach) in [
+            (2, 17, false, 0.35),
+            (2, 17, true, 0.35),
+            (2, 12, true, 0.55),
+            (1, 40, false, 0.3),
+            (1, 40, true, 1.9),
+            (2, 9, false, 5.0),
+        ] {
+            let set = ParticleSet::lattice(dim, n, 0.1, periodic)
+                .and_then(|s| s.jittered(0.5, 11))
+                .expect("valid");
+            let cells = CellList::new(&set, reach).expect("valid");
+            let mut found = Vec::new();
+            cells.for_each_pair(&set, |i, j, d, r2| {
+                let want = set.domain.separation(dim, set.x[i], set.x[j]);
+                assert_eq!(d, want);
+                assert!((r2 - (d[0] * d[0] + d[1] * d[1])).abs() < 1e-15);
+                found.push((i, j));
+            });
+            found.sort_unstable();
+            assert_eq!(
+                found,
+                brute(&set, reach),
+                "{dim}-D, {n}, periodic {periodic}"
+            );
+        }
+    }
+
+    #[test]
+    fn bad_reach_is_an_error() {
+        let set = ParticleSet::lattice(2, 10, 0.1, true).expect("valid");
+        assert!(CellList::new(&set, 0.6).is_err());
+        assert!(CellList::new(&set, f64::NAN).is_err());
+        assert!(CellList::new(&set, 0.0).is_err());
+    }
+}

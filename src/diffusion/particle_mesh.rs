@@ -20,6 +20,9 @@ use super::{Cost, Laplacian};
 use crate::kernels::Kernel;
 use crate::remeshing::Grid;
 
+/// Interpolation weights at most this small are dropped.
+const NEGLIGIBLE: f64 = 1e-12;
+
 /// Nodes per axis at most, and nodes in all.
 const MAX_NODES_PER_AXIS: usize = 8192;
 const MAX_NODES: usize = 16_000_000;
@@ -51,15 +54,20 @@ impl Weights {
         &self.entry[self.start[p]..self.start[p + 1]]
     }
 
+    /// The weights of every coordinate; those below [`NEGLIGIBLE`] are
+    /// dropped (a particle on a node gets ~1e-16 from rounding on the
+    /// nodes next to it, which would only cost work).
     fn fill(&mut self, grid: Option<&Grid>, coords: impl Iterator<Item = f64>) {
         self.start.clear();
         self.entry.clear();
         self.start.push(0);
         for c in coords {
             match grid {
-                Some(g) => self
-                    .entry
-                    .extend(g.weights(Kernel::M4Prime, c).map(|(i, w)| (i as u32, w))),
+                Some(g) => self.entry.extend(
+                    g.weights(Kernel::M4Prime, c)
+                        .filter(|(_, w)| w.abs() > NEGLIGIBLE)
+                        .map(|(i, w)| (i as u32, w)),
+                ),
                 None => self.entry.push((0, 1.0)),
             }
             self.start.push(self.entry.len());
@@ -279,6 +287,89 @@ impl Laplacian for ParticleMesh {
             interpolation_weights: 2.0 * self.products() as f64 / n,
             stencil_operations: (2 * self.dim + 1) as f64 * self.mesh.len() as f64 / n,
             ..Cost::default()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::remeshing::remesh_2d;
+
+    fn gaussian_strengths(set: &ParticleSet) -> Vec<f64> {
+        set.x
+            .iter()
+            .zip(&set.volume)
+            .map(|(p, v)| v * libm::exp(-2.0 * (p[0] * p[0] + 2.0 * p[1] * p[1])))
+            .collect()
+    }
+
+    #[test]
+    fn transfer_is_the_remeshing_p2m_and_the_lattice_case_is_the_stencil() {
+        let set = ParticleSet::lattice(2, 31, 0.2, false)
+            .and_then(|s| s.jittered(0.3, 2))
+            .expect("valid");
+        let gamma = gaussian_strengths(&set);
+        let mut pm = ParticleMesh::new(&set, 0.2, [0.25, 0.5]).expect("valid");
+        let [gx, gy] = pm.grids();
+        let p: Vec<(f64, f64, f64)> = set
+            .x
+            .iter()
+            .zip(&gamma)
+            .map(|(x, g)| (x[0], x[1], *g))
+            .collect();
+        let want = remesh_2d(Kernel::M4Prime, gx, gy, &p);
+        for (a, b) in pm.to_mesh(&gamma).iter().zip(&want) {
+            assert!((a * 0.04 - b).abs() < 1e-15, "{a} {b}");
+        }
+        // Particles on the nodes: M4' interpolates, so the operator is the
+        // 5-point stencil itself.
+        let set = ParticleSet::lattice(2, 31, 0.2, false).expect("valid");
+        let gamma = gaussian_strengths(&set);
+        let mut pm = ParticleMesh::new(&set, 0.2, [0.0, 0.0]).expect("valid");
+        let mut out = vec![0.0; set.len()];
+        pm.apply(&gamma, &mut out);
+        let c = |i: i64, j: i64| -> f64 {
+            if (0..31).contains(&i) && (0..31).contains(&j) {
+                gamma[(j * 31 + i) as usize] / 0.04
+            } else {
+                0.0
+            }
+        };
+        for j in 0..31i64 {
+            for i in 0..31i64 {
+                let lap =
+                    (c(i + 1, j) + c(i - 1, j) + c(i, j + 1) + c(i, j - 1) - 4.0 * c(i, j)) / 0.04;
+                let got = out[(j * 31 + i) as usize] / 0.04;
+                assert!((got - lap).abs() < 1e-10 * (1.0 + lap.abs()), "{got} {lap}");
+            }
+        }
+        assert_eq!(pm.cost().interpolation_weights, 2.0);
+    }
+
+    #[test]
+    fn off_node_lattice_keeps_the_mass_and_a_quadratic_is_exact() {
+        // Sum_p V_p W_ip = h^d on a lattice (eq. 51), so the mass rate is
+        // the mesh's boundary flux, zero for a field that vanishes there;
+        // and M4' keeps moments 0-2, so lap(x^2 + y^2) = 4 away from the edges.
+        let set = ParticleSet::lattice(2, 81, 0.1, false).expect("valid");
+        let mut pm = ParticleMesh::new(&set, 0.1, [0.3, 0.7]).expect("valid");
+        let gamma = gaussian_strengths(&set);
+        let mut out = vec![0.0; set.len()];
+        pm.apply(&gamma, &mut out);
+        let rate: f64 = out.iter().sum();
+        assert!(rate.abs() < 1e-12, "mass rate {rate}");
+        let q: Vec<f64> = set
+            .x
+            .iter()
+            .zip(&set.volume)
+            .map(|(p, v)| v * (p[0] * p[0] + p[1] * p[1]))
+            .collect();
+        pm.apply(&q, &mut out);
+        for ((p, o), v) in set.x.iter().zip(&out).zip(&set.volume) {
+            if p[0].abs() < 3.5 && p[1].abs() < 3.5 {
+                assert!((o / v - 4.0).abs() < 1e-9, "at {p:?}: {}", o / v);
+            }
         }
     }
 }

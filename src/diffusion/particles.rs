@@ -147,3 +147,43 @@ impl ParticleSet {
 
 /// A bound that keeps every set built here to a few hundred megabytes.
 pub const MAX_PARTICLES: usize = 4_000_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lattice_is_centred_and_jitter_is_seeded_and_bounded() {
+        let set = ParticleSet::lattice(2, 5, 0.2, false).expect("valid");
+        assert_eq!(set.len(), 25);
+        assert_eq!(set.x[12], [0.0, 0.0]);
+        assert_eq!(set.domain.hi, [0.5, 0.5]);
+        assert!(set.volume.iter().all(|&v| (v - 0.04).abs() < 1e-17));
+        let a = set.clone().jittered(0.5, 3).expect("valid");
+        let b = set.clone().jittered(0.5, 3).expect("valid");
+        let c = set.clone().jittered(0.5, 4).expect("valid");
+        assert_eq!(a, b);
+        assert_ne!(a, c);
+        for (p, q) in a.x.iter().zip(&set.x) {
+            assert!((p[0] - q[0]).abs() <= 0.1 && (p[1] - q[1]).abs() <= 0.1);
+        }
+        let one = ParticleSet::lattice(1, 4, 1.0, false).expect("valid");
+        assert_eq!(
+            one.x.iter().map(|p| p[0]).collect::<Vec<_>>(),
+            [-1.5, -0.5, 0.5, 1.5]
+        );
+        assert!(one.x.iter().all(|p| p[1] == 0.0));
+    }
+
+    #[test]
+    fn bad_input_is_an_error_that_names_it() {
+        assert!(ParticleSet::lattice(3, 4, 1.0, false).is_err());
+        assert!(ParticleSet::lattice(2, 0, 1.0, false).is_err());
+        assert!(ParticleSet::lattice(2, 4, -1.0, false).is_err());
+        assert!(ParticleSet::lattice(2, 100_000, 1.0, false).is_err());
+        let e = ParticleSet::lattice(2, 4, 1.0, false)
+            .and_then(|s| s.jittered(0.7, 1))
+            .expect_err("too much disorder");
+        assert!(e.contains("disorder"), "{e}");
+    }
+}

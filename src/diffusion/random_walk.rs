@@ -10,7 +10,7 @@
 use super::exact::Problem;
 use super::norms;
 use super::particles::Point;
-use super::state::{DiffusionMethod, Samples, StepLimit};
+use super::state::{Clock, DiffusionMethod, Samples, StepLimit};
 use super::Cost;
 use crate::kernels::Kernel;
 use crate::md::rng::SplitMix64;
@@ -33,9 +33,7 @@ pub struct RandomWalk {
     pub x: Vec<Point>,
     pub gamma: Vec<f64>,
     m2_start: f64,
-    nu: f64,
-    dt: f64,
-    steps: u64,
+    clock: Clock,
     /// The generator's state (SplitMix64 is its state; kept bare so the
     /// walk is `Clone`).
     rng: u64,
@@ -68,11 +66,9 @@ impl RandomWalk {
         Ok(RandomWalk {
             dim,
             m2_start: norms::second_moment(&x, &gamma),
+            clock: Clock::new(nu, dt)?,
             x,
             gamma,
-            nu,
-            dt,
-            steps: 0,
             rng: seed,
             mesh,
         })
@@ -144,23 +140,20 @@ impl DiffusionMethod for RandomWalk {
 
     fn step(&mut self) -> Result<(), String> {
         let mut rng = SplitMix64(self.rng);
-        displace(&mut self.x, self.dim, self.nu, self.dt, &mut rng);
+        displace(
+            &mut self.x,
+            self.dim,
+            self.clock.nu,
+            self.clock.dt,
+            &mut rng,
+        );
         self.rng = rng.0;
-        self.steps += 1;
+        self.clock.steps += 1;
         Ok(())
     }
 
-    fn time(&self) -> f64 {
-        self.steps as f64 * self.dt
-    }
-    fn steps(&self) -> u64 {
-        self.steps
-    }
-    fn dt(&self) -> f64 {
-        self.dt
-    }
-    fn nu(&self) -> f64 {
-        self.nu
+    fn clock(&self) -> Clock {
+        self.clock
     }
     fn particles(&self) -> usize {
         self.x.len()

@@ -201,3 +201,66 @@ impl Laplacian for SmoothedLaplacian {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn corrected_gradient_is_exact_for_linear_fields_everywhere() {
+        // An open jittered set: the raw and difference forms are wrong at
+        // the edges (missing neighbours), the corrected one nowhere.
+        let set = ParticleSet::lattice(2, 20, 0.1, false)
+            .and_then(|s| s.jittered(0.5, 9))
+            .expect("valid");
+        let c: Vec<f64> = set
+            .x
+            .iter()
+            .map(|p| 3.0 + 2.0 * p[0] - 0.5 * p[1])
+            .collect();
+        let g = gradient(&set, &c, 0.15, 4.0, GradientForm::Corrected).expect("valid");
+        assert_eq!(g.singular, 0);
+        for v in &g.values {
+            assert!(
+                (v[0] - 2.0).abs() < 1e-10 && (v[1] + 0.5).abs() < 1e-10,
+                "{v:?}"
+            );
+        }
+        let d = gradient(&set, &c, 0.15, 4.0, GradientForm::Difference).expect("valid");
+        let worst = d
+            .values
+            .iter()
+            .map(|v| (v[0] - 2.0).abs())
+            .fold(0.0, f64::max);
+        assert!(worst > 0.5, "the difference form at the edge: {worst}");
+        // A constant: the difference form gives exactly zero, the raw one not.
+        let one = vec![1.0; set.len()];
+        let d = gradient(&set, &one, 0.15, 4.0, GradientForm::Difference).expect("valid");
+        assert!(d.values.iter().all(|v| v == &[0.0, 0.0]));
+        let r = gradient(&set, &one, 0.15, 4.0, GradientForm::Raw).expect("valid");
+        assert!(r.values.iter().any(|v| v[0].abs() > 0.1));
+    }
+
+    #[test]
+    fn one_dimensional_gradient_and_bad_input() {
+        // x^2 on a 1-D lattice: exact where the neighbourhood is symmetric
+        // (the second-order term cancels), first-order consistent only at
+        // the edges, where the corrected form still takes a linear field exactly.
+        let set = ParticleSet::lattice(1, 50, 0.1, false).expect("valid");
+        let c: Vec<f64> = set.x.iter().map(|p| p[0] * p[0]).collect();
+        // (eps = 1.05 h: a reach of 4 eps between lattice distances, so that
+        // rounding cannot take one of two mirror neighbours and not the other.)
+        let g = gradient(&set, &c, 0.105, 4.0, GradientForm::Corrected).expect("valid");
+        for (p, v) in set.x.iter().zip(&g.values) {
+            if p[0].abs() < 2.45 - 0.5 {
+                assert!((v[0] - 2.0 * p[0]).abs() < 1e-9, "{p:?} {v:?}");
+            }
+        }
+        let c: Vec<f64> = set.x.iter().map(|p| 1.0 - 3.0 * p[0]).collect();
+        let g = gradient(&set, &c, 0.1, 4.0, GradientForm::Corrected).expect("valid");
+        assert!(g.values.iter().all(|v| (v[0] + 3.0).abs() < 1e-10));
+        assert!(gradient(&set, &c[1..], 0.1, 4.0, GradientForm::Raw).is_err());
+        assert!(gradient(&set, &c, -0.1, 4.0, GradientForm::Raw).is_err());
+        assert!(gradient(&set, &c, 0.1, 1.0, GradientForm::Raw).is_err());
+    }
+}

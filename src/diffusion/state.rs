@@ -49,15 +49,48 @@ pub struct StepLimit {
     pub scheme: Scheme,
 }
 
+/// Viscosity, step and steps taken: t = steps dt (no sum of dt's drifting).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clock {
+    pub nu: f64,
+    pub dt: f64,
+    pub steps: u64,
+}
+
+impl Clock {
+    pub fn new(nu: f64, dt: f64) -> Result<Clock, String> {
+        if !(nu.is_finite() && nu > 0.0) {
+            return Err(format!("viscosity nu must be a positive number, got {nu}"));
+        }
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(format!("time step dt must be a positive number, got {dt}"));
+        }
+        Ok(Clock { nu, dt, steps: 0 })
+    }
+
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+}
+
 pub trait DiffusionMethod {
     fn name(&self) -> &'static str;
     fn dim(&self) -> usize;
     /// One step; Err(reason) once the run has blown up.
     fn step(&mut self) -> Result<(), String>;
-    fn time(&self) -> f64;
-    fn steps(&self) -> u64;
-    fn dt(&self) -> f64;
-    fn nu(&self) -> f64;
+    fn clock(&self) -> Clock;
+    fn time(&self) -> f64 {
+        self.clock().time()
+    }
+    fn steps(&self) -> u64 {
+        self.clock().steps
+    }
+    fn dt(&self) -> f64 {
+        self.clock().dt
+    }
+    fn nu(&self) -> f64 {
+        self.clock().nu
+    }
     fn particles(&self) -> usize;
     fn samples(&self) -> Samples;
     /// Total strength sum Gamma.
@@ -80,10 +113,7 @@ pub struct Deterministic {
     op: Box<dyn Laplacian>,
     gamma: Vec<f64>,
     stepper: Stepper,
-    nu: f64,
-    dt: f64,
-    t: f64,
-    steps: u64,
+    clock: Clock,
     norm0: f64,
     spectrum: Option<Spectrum>,
 }
@@ -105,21 +135,12 @@ impl Deterministic {
                 set.len()
             ));
         }
-        if !(nu.is_finite() && nu > 0.0) {
-            return Err(format!("viscosity nu must be a positive number, got {nu}"));
-        }
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(format!("time step dt must be a positive number, got {dt}"));
-        }
         let mut d = Deterministic {
             stepper: Stepper::new(scheme, set.len()),
+            clock: Clock::new(nu, dt)?,
             set,
             op,
             gamma,
-            nu,
-            dt,
-            t: 0.0,
-            steps: 0,
             norm0: 0.0,
             spectrum: None,
         };
@@ -177,7 +198,7 @@ impl Deterministic {
         let limit = self.step_limit_now();
         format!(
             "||c|| grew {BLOW_UP:.0e}-fold: nu dt |lambda|max = {:.4} is past {}'s stability limit {:.4} (dt <= {:.4e})",
-            self.nu * self.dt * limit.spectrum.radius,
+            self.clock.nu * self.clock.dt * limit.spectrum.radius,
             self.stepper.scheme.name(),
             self.stepper.scheme.real_axis_limit(),
             limit.dt
@@ -188,7 +209,7 @@ impl Deterministic {
         let spectrum = self.spectrum();
         let scheme = self.stepper.scheme;
         StepLimit {
-            dt: spectrum.step_limit(scheme, self.nu),
+            dt: spectrum.step_limit(scheme, self.clock.nu),
             spectrum,
             scheme,
         }
@@ -204,10 +225,9 @@ impl DiffusionMethod for Deterministic {
     }
 
     fn step(&mut self) -> Result<(), String> {
-        self.stepper
-            .step(self.op.as_mut(), self.nu * self.dt, &mut self.gamma);
-        self.steps += 1;
-        self.t = self.steps as f64 * self.dt;
+        let nu_dt = self.clock.nu * self.clock.dt;
+        self.stepper.step(self.op.as_mut(), nu_dt, &mut self.gamma);
+        self.clock.steps += 1;
         let n = self.norm();
         if !n.is_finite() || n > BLOW_UP * self.norm0.max(f64::MIN_POSITIVE) {
             return Err(self.diverged());
@@ -215,17 +235,8 @@ impl DiffusionMethod for Deterministic {
         Ok(())
     }
 
-    fn time(&self) -> f64 {
-        self.t
-    }
-    fn steps(&self) -> u64 {
-        self.steps
-    }
-    fn dt(&self) -> f64 {
-        self.dt
-    }
-    fn nu(&self) -> f64 {
-        self.nu
+    fn clock(&self) -> Clock {
+        self.clock
     }
     fn particles(&self) -> usize {
         self.set.len()
