@@ -2,10 +2,12 @@
 //! Chromium: the same code, the same table, so wasm and native are compared
 //! side by side. Timing goes through an injected millisecond clock.
 
+mod diffusion;
 mod integrators;
 mod lyapunov;
 mod md;
 
+pub use diffusion::diffusion;
 pub use integrators::integrators;
 pub use lyapunov::lyapunov;
 pub use md::md;
@@ -87,8 +89,9 @@ pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
         "integrators" => Some(integrators(clock)),
         "md" => Some(md(clock)),
         "lyapunov" => Some(lyapunov(clock)),
+        "diffusion" => Some(diffusion(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 3] = ["integrators", "md", "lyapunov"];
+pub const NAMES: [&str; 4] = ["integrators", "md", "lyapunov", "diffusion"];
