@@ -43,11 +43,13 @@ fn error_at(mut config: Config, t_end: f64, frac: f64, scale: f64) -> f64 {
 
 /// Lamb-Oseen (a0 = 1, nu = 1) from t = 0 until the core area doubles
 /// (a^2 = a0^2 + 4 nu t = 2 a0^2), PSE on the lattice of h = 0.1 a0 over
-/// |x| <= 6 a0, RK4 at nu dt / eps^2 <= 1/4 (under a tenth of its limit in
+/// |x| <= half_width (at 5 a0 the field at the edge is e^(-12.5) of its peak
+/// at the end), RK4 at nu dt / eps^2 <= 1/4 (under a tenth of its limit in
 /// z, so the error is PSE's).
-fn lamb_oseen_pse(overlap: f64) -> f64 {
+fn lamb_oseen_pse(overlap: f64, half_width: f64) -> f64 {
     let config = Config {
         overlap,
+        half_width,
         ..Config::default()
     };
     error_at(config, 0.25, 0.25, config.eps())
@@ -55,8 +57,8 @@ fn lamb_oseen_pse(overlap: f64) -> f64 {
 
 #[test]
 fn pse_on_lamb_oseen_meets_3e_3_at_eps_equal_h_and_fails_without_overlap() {
-    let e1 = lamb_oseen_pse(1.0);
-    let e_half = lamb_oseen_pse(0.5);
+    let e1 = lamb_oseen_pse(1.0, 6.0);
+    let e_half = lamb_oseen_pse(0.5, 6.0);
     println!("Lamb-Oseen PSE, h = 0.1 a0: eps/h = 1: {e1:.4e}; eps/h = 0.5: {e_half:.4e}");
     assert!(e1 <= 3e-3, "eps/h = 1: {e1}");
     // "Tens of percent": at least 10%.
@@ -68,7 +70,7 @@ fn pse_error_falls_as_eps_squared_while_particles_overlap() {
     let overlaps = [1.0, 1.5, 2.0, 2.5, 3.0];
     let points: Vec<(f64, f64)> = overlaps
         .iter()
-        .map(|&o| (0.1 * o, lamb_oseen_pse(o)))
+        .map(|&o| (0.1 * o, lamb_oseen_pse(o, 5.0)))
         .collect();
     let all = log_log_slope(&points);
     let wide = log_log_slope(&points[1..]);

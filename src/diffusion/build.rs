@@ -142,11 +142,7 @@ impl Config {
 
     /// The mesh the random walk's field is read on: the particle lattice.
     pub fn sampling_mesh(&self, set: &ParticleSet) -> [Grid; 2] {
-        let n = if set.dim == 2 {
-            (set.len() as f64).sqrt().round() as usize
-        } else {
-            set.len()
-        };
+        let n = (set.domain.edge(0) / self.h).round() as usize;
         let axis = |k: usize| Grid {
             n: if k < set.dim { n } else { 1 },
             h: self.h,

@@ -40,7 +40,7 @@ pub use particle_mesh::ParticleMesh;
 pub use particles::{Domain, ParticleSet, Point};
 pub use pse::ParticleStrengthExchange;
 pub use random_walk::RandomWalk;
-pub use spectrum::{power_iteration, Spectrum};
+pub use spectrum::{power_iteration, PowerIteration, Spectrum};
 pub use sph::{GradientForm, SmoothedLaplacian};
 pub use state::{Clock, Deterministic, DiffusionMethod, Samples, StepLimit};
 

@@ -138,7 +138,7 @@ pub fn lattice_symbol(dim: usize, h: f64, eps: f64, cutoff: f64, k: Point) -> Re
     let g = Gaussian::new(dim, eps)?;
     let reach = g.reach(check_cutoff(cutoff)?);
     let n = (reach / h).ceil() as i64;
-    if n > 10_000 {
+    if n > 1000 {
         return Err(format!(
             "eps / h = {} is too wide for a lattice sum",
             eps / h

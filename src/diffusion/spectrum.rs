@@ -2,7 +2,9 @@
 //! explicit step limit it implies. The operators here are self-adjoint in
 //! <a, b> = sum_p a_p b_p / V_p, so each iterate's ||L x|| / ||x|| in that
 //! norm is a lower bound on |lambda|max that rises to it; a Gershgorin
-//! bound, where the operator has one, brackets it from above.
+//! bound, where the operator has one, brackets it from above. The
+//! iteration is resumable ([`PowerIteration::advance`]), so a scene can
+//! spread it over frames.
 
 use super::explicit::Scheme;
 use super::Laplacian;
@@ -29,6 +31,96 @@ impl Spectrum {
     }
 }
 
+/// The state of a power iteration: the current unit vector and estimate.
+#[derive(Clone, Debug)]
+pub struct PowerIteration {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    inv_v: Vec<f64>,
+    spectrum: Spectrum,
+}
+
+impl PowerIteration {
+    /// A seeded random start for `op`.
+    pub fn new(op: &dyn Laplacian, seed: u64) -> PowerIteration {
+        let n = op.len();
+        let inv_v: Vec<f64> = op.volumes().iter().map(|v| 1.0 / v).collect();
+        let mut rng = SplitMix64(seed);
+        let mut x: Vec<f64> = (0..n).map(|_| 2.0 * rng.uniform() - 1.0).collect();
+        let s = weighted_norm(&x, &inv_v);
+        if s.is_finite() && s > 0.0 {
+            x.iter_mut().for_each(|v| *v /= s);
+        }
+        PowerIteration {
+            x,
+            y: vec![0.0; n],
+            inv_v,
+            spectrum: Spectrum {
+                radius: 0.0,
+                iterations: 0,
+                residual: f64::INFINITY,
+                bound: op.spectral_bound(),
+            },
+        }
+    }
+
+    pub fn estimate(&self) -> Spectrum {
+        self.spectrum
+    }
+
+    /// At most `iterations` more, stopping once the residual is below
+    /// `tolerance`. Returns the estimate.
+    pub fn advance(
+        &mut self,
+        op: &mut dyn Laplacian,
+        iterations: usize,
+        tolerance: f64,
+    ) -> Spectrum {
+        if self.x.is_empty() || op.len() != self.x.len() {
+            return self.spectrum;
+        }
+        for _ in 0..iterations {
+            if self.spectrum.residual <= tolerance {
+                break;
+            }
+            op.apply(&self.x, &mut self.y);
+            self.spectrum.iterations += 1;
+            let ly = weighted_norm(&self.y, &self.inv_v);
+            if !(ly.is_finite() && ly > 0.0) {
+                // L x = 0 (a zero operator) or an overflow: nothing to refine.
+                self.spectrum.radius = if ly.is_finite() { 0.0 } else { f64::INFINITY };
+                self.spectrum.residual = 0.0;
+                break;
+            }
+            let w = &self.inv_v;
+            let rho: f64 = self
+                .x
+                .iter()
+                .zip(&self.y)
+                .zip(w)
+                .map(|((a, b), w)| a * b * w)
+                .sum();
+            let r2: f64 = self
+                .x
+                .iter()
+                .zip(&self.y)
+                .zip(w)
+                .map(|((a, b), w)| (b - rho * a) * (b - rho * a) * w)
+                .sum();
+            self.spectrum.radius = ly;
+            self.spectrum.residual = libm::sqrt(r2) / rho.abs().max(f64::MIN_POSITIVE);
+            for (a, b) in self.x.iter_mut().zip(&self.y) {
+                *a = b / ly;
+            }
+        }
+        self.spectrum
+    }
+}
+
+fn weighted_norm(a: &[f64], inv_v: &[f64]) -> f64 {
+    libm::sqrt(a.iter().zip(inv_v).map(|(x, w)| x * x * w).sum::<f64>())
+}
+
 /// Power iteration from a seeded random start, until the relative residual
 /// falls below `tolerance` or after `max_iterations`.
 pub fn power_iteration(
@@ -37,53 +129,6 @@ pub fn power_iteration(
     tolerance: f64,
     seed: u64,
 ) -> Spectrum {
-    let n = op.len();
-    let inv_v: Vec<f64> = op.volumes().iter().map(|v| 1.0 / v).collect();
-    let norm = |a: &[f64]| -> f64 {
-        libm::sqrt(a.iter().zip(&inv_v).map(|(x, w)| x * x * w).sum::<f64>())
-    };
-    let mut rng = SplitMix64(seed);
-    let mut x: Vec<f64> = (0..n).map(|_| 2.0 * rng.uniform() - 1.0).collect();
-    let mut y = vec![0.0; n];
-    let mut out = Spectrum {
-        radius: 0.0,
-        iterations: 0,
-        residual: f64::INFINITY,
-        bound: op.spectral_bound(),
-    };
-    let s = norm(&x);
-    if n == 0 || !(s.is_finite() && s > 0.0) {
-        return out;
-    }
-    x.iter_mut().for_each(|v| *v /= s);
-    while out.iterations < max_iterations {
-        op.apply(&x, &mut y);
-        out.iterations += 1;
-        let ly = norm(&y);
-        if !(ly.is_finite() && ly > 0.0) {
-            out.radius = if ly.is_finite() { 0.0 } else { f64::INFINITY };
-            break;
-        }
-        let rho: f64 = x
-            .iter()
-            .zip(&y)
-            .zip(&inv_v)
-            .map(|((a, b), w)| a * b * w)
-            .sum();
-        let r2: f64 = x
-            .iter()
-            .zip(&y)
-            .zip(&inv_v)
-            .map(|((a, b), w)| (b - rho * a) * (b - rho * a) * w)
-            .sum();
-        out.radius = ly;
-        out.residual = libm::sqrt(r2) / rho.abs().max(f64::MIN_POSITIVE);
-        for (a, b) in x.iter_mut().zip(&y) {
-            *a = b / ly;
-        }
-        if out.residual <= tolerance {
-            break;
-        }
-    }
-    out
+    let mut p = PowerIteration::new(op, seed);
+    p.advance(op, max_iterations, tolerance)
 }

@@ -7,7 +7,7 @@ use super::exact::Problem;
 use super::explicit::{Scheme, Stepper};
 use super::norms;
 use super::particles::{ParticleSet, Point};
-use super::spectrum::{power_iteration, Spectrum};
+use super::spectrum::{PowerIteration, Spectrum};
 use super::{Cost, Laplacian};
 
 /// A run is reported diverged once ||c|| (volume-weighted L2) has grown by
@@ -15,9 +15,12 @@ use super::{Cost, Laplacian};
 /// stable step of a self-adjoint, negative semi-definite operator.
 pub const BLOW_UP: f64 = 1e6;
 
-/// Power iteration: iterations at most, and the residual that stops it.
+/// Power iteration: iterations at most, and the residual that stops it
+/// (3000 put a 41 x 41 PSE lattice's |lambda|max within 4e-4 of the lattice
+/// bound; a run that diverges before any were done gets a quick 300).
 pub const SPECTRUM_ITERATIONS: usize = 3000;
 pub const SPECTRUM_TOLERANCE: f64 = 1e-8;
+const QUICK_ITERATIONS: usize = 300;
 
 /// Points where a method knows the field, their volumes and its values.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -115,7 +118,7 @@ pub struct Deterministic {
     stepper: Stepper,
     clock: Clock,
     norm0: f64,
-    spectrum: Option<Spectrum>,
+    power: Option<PowerIteration>,
 }
 
 impl Deterministic {
@@ -142,7 +145,7 @@ impl Deterministic {
             op,
             gamma,
             norm0: 0.0,
-            spectrum: None,
+            power: None,
         };
         d.norm0 = d.norm();
         Ok(d)
@@ -184,17 +187,24 @@ impl Deterministic {
         libm::sqrt(s)
     }
 
-    /// |lambda|max of the operator by power iteration (computed once).
+    /// |lambda|max of the operator by power iteration, carried on to
+    /// [`SPECTRUM_ITERATIONS`] (or the tolerance) if it is not there yet.
     pub fn spectrum(&mut self) -> Spectrum {
-        if let Some(s) = self.spectrum {
-            return s;
-        }
-        let s = power_iteration(self.op.as_mut(), SPECTRUM_ITERATIONS, SPECTRUM_TOLERANCE, 1);
-        self.spectrum = Some(s);
-        s
+        let done = self.power.as_ref().map_or(0, |p| p.estimate().iterations);
+        self.refine_spectrum(SPECTRUM_ITERATIONS.saturating_sub(done))
+    }
+
+    /// Up to `iterations` more power iterations (a scene's background work).
+    pub fn refine_spectrum(&mut self, iterations: usize) -> Spectrum {
+        let op = self.op.as_mut();
+        let power = self.power.get_or_insert_with(|| PowerIteration::new(op, 1));
+        power.advance(op, iterations, SPECTRUM_TOLERANCE)
     }
 
     fn diverged(&mut self) -> String {
+        if self.power.is_none() {
+            self.refine_spectrum(QUICK_ITERATIONS);
+        }
         let limit = self.step_limit_now();
         format!(
             "||c|| grew {BLOW_UP:.0e}-fold: nu dt |lambda|max = {:.4} is past {}'s stability limit {:.4} (dt <= {:.4e})",
@@ -205,8 +215,12 @@ impl Deterministic {
         )
     }
 
+    /// The limit from the estimate so far (carried on if there is none).
     fn step_limit_now(&mut self) -> StepLimit {
-        let spectrum = self.spectrum();
+        let spectrum = match &self.power {
+            Some(p) => p.estimate(),
+            None => self.spectrum(),
+        };
         let scheme = self.stepper.scheme;
         StepLimit {
             dt: spectrum.step_limit(scheme, self.clock.nu),
