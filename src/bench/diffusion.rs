@@ -18,8 +18,8 @@ use crate::diffusion::{Config, Deterministic, DiffusionMethod, Method, Problem, 
 const T_END: f64 = 0.25;
 /// Timing: the fastest of BATCHES batch means of at least BATCH_MS (longer
 /// than the other benchmarks': a shared machine's scheduler noise).
-const BATCH_MS: f64 = 20.0;
-const BATCHES: u32 = 5;
+const BATCH_MS: f64 = 25.0;
+const BATCHES: u32 = 8;
 /// Power iterations for the step limit (a lower bound within ~0.5%; the
 /// step is half the limit).
 const SPECTRUM_ITERATIONS: usize = 300;
