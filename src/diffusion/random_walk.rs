@@ -94,16 +94,6 @@ impl RandomWalk {
         Ok(walk)
     }
 
-    /// (<|x|^2>(t) - <|x|^2>(0)) / (2 d t), strength-weighted: nu measured.
-    pub fn effective_viscosity(&self) -> Option<f64> {
-        let m = norms::mass(&self.gamma);
-        let t = self.time();
-        (t > 0.0 && m != 0.0).then(|| {
-            (norms::second_moment(&self.x, &self.gamma) - self.m2_start)
-                / (2.0 * self.dim as f64 * t * m)
-        })
-    }
-
     /// The field on the mesh: M4' weights of the strengths over h^d.
     pub fn density(&self) -> Vec<f64> {
         let [gx, gy] = self.mesh;
@@ -182,6 +172,10 @@ impl DiffusionMethod for RandomWalk {
 
     fn second_moment(&self) -> f64 {
         norms::second_moment(&self.x, &self.gamma)
+    }
+
+    fn initial_second_moment(&self) -> f64 {
+        self.m2_start
     }
 
     fn cost_per_step(&self) -> Cost {

@@ -100,6 +100,17 @@ pub trait DiffusionMethod {
     fn mass(&self) -> f64;
     /// sum Gamma |x|^2.
     fn second_moment(&self) -> f64;
+    /// sum Gamma |x|^2 at t = 0.
+    fn initial_second_moment(&self) -> f64;
+    /// The viscosity the run shows: (m2(t) - m2(0)) / (2 d M t), which is
+    /// nu for the heat equation on R^d whatever the initial field.
+    fn effective_viscosity(&self) -> Option<f64> {
+        let (m, t) = (self.mass(), self.time());
+        (t > 0.0 && m != 0.0).then(|| {
+            (self.second_moment() - self.initial_second_moment())
+                / (2.0 * self.dim() as f64 * t * m)
+        })
+    }
     /// The work of one step, per particle.
     fn cost_per_step(&self) -> Cost;
     /// The explicit step limit, for the methods that have one.
@@ -118,6 +129,7 @@ pub struct Deterministic {
     stepper: Stepper,
     clock: Clock,
     norm0: f64,
+    m2_start: f64,
     power: Option<PowerIteration>,
 }
 
@@ -145,9 +157,11 @@ impl Deterministic {
             op,
             gamma,
             norm0: 0.0,
+            m2_start: 0.0,
             power: None,
         };
         d.norm0 = d.norm();
+        d.m2_start = d.second_moment();
         Ok(d)
     }
 
@@ -270,6 +284,10 @@ impl DiffusionMethod for Deterministic {
 
     fn second_moment(&self) -> f64 {
         norms::second_moment(&self.set.x, &self.gamma)
+    }
+
+    fn initial_second_moment(&self) -> f64 {
+        self.m2_start
     }
 
     fn cost_per_step(&self) -> Cost {
