@@ -113,8 +113,15 @@ pub trait DiffusionMethod {
     }
     /// The work of one step, per particle.
     fn cost_per_step(&self) -> Cost;
-    /// The explicit step limit, for the methods that have one.
+    /// The explicit step limit, for the methods that have one, from the
+    /// power iteration so far (run to [`SPECTRUM_ITERATIONS`] if none was).
     fn step_limit(&mut self) -> Option<StepLimit>;
+    /// Carries the power iteration up to `iterations` further (a scene's
+    /// background work); None for a method without a step limit.
+    fn refine_spectrum(&mut self, iterations: usize) -> Option<Spectrum> {
+        let _ = iterations;
+        None
+    }
     /// The relative L2 error against `problem` now.
     fn error(&self, problem: &Problem) -> Option<f64> {
         self.samples().relative_l2(problem, self.time(), self.nu())
@@ -205,11 +212,11 @@ impl Deterministic {
     /// [`SPECTRUM_ITERATIONS`] (or the tolerance) if it is not there yet.
     pub fn spectrum(&mut self) -> Spectrum {
         let done = self.power.as_ref().map_or(0, |p| p.estimate().iterations);
-        self.refine_spectrum(SPECTRUM_ITERATIONS.saturating_sub(done))
+        self.advance_spectrum(SPECTRUM_ITERATIONS.saturating_sub(done))
     }
 
-    /// Up to `iterations` more power iterations (a scene's background work).
-    pub fn refine_spectrum(&mut self, iterations: usize) -> Spectrum {
+    /// Up to `iterations` more power iterations.
+    fn advance_spectrum(&mut self, iterations: usize) -> Spectrum {
         let op = self.op.as_mut();
         let power = self.power.get_or_insert_with(|| PowerIteration::new(op, 1));
         power.advance(op, iterations, SPECTRUM_TOLERANCE)
@@ -217,7 +224,7 @@ impl Deterministic {
 
     fn diverged(&mut self) -> String {
         if self.power.is_none() {
-            self.refine_spectrum(QUICK_ITERATIONS);
+            self.advance_spectrum(QUICK_ITERATIONS);
         }
         let limit = self.step_limit_now();
         format!(
@@ -296,5 +303,9 @@ impl DiffusionMethod for Deterministic {
 
     fn step_limit(&mut self) -> Option<StepLimit> {
         Some(self.step_limit_now())
+    }
+
+    fn refine_spectrum(&mut self, iterations: usize) -> Option<Spectrum> {
+        Some(self.advance_spectrum(iterations))
     }
 }
