@@ -83,8 +83,9 @@ impl Cost {
 /// out_p = V_p (lap_h c)_p with c_q = Gamma_q / V_q, so that the diffusion
 /// equation reads dGamma/dt = nu L Gamma. Every implementation here is
 /// self-adjoint in the inner product sum_p a_p b_p / V_p (so its spectrum
-/// is real) and negative semi-definite, which is what
-/// [`spectrum::power_iteration`] relies on.
+/// is real, which [`spectrum::power_iteration`] relies on); PSE and the
+/// particle-mesh operator are also negative semi-definite; for the SPH
+/// Laplacian nothing guarantees it.
 pub trait Laplacian {
     /// The name used in URLs, on the command line and in JSON.
     fn name(&self) -> &'static str;
