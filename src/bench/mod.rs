@@ -2,12 +2,14 @@
 //! Chromium: the same code, the same table, so wasm and native are compared
 //! side by side. Timing goes through an injected millisecond clock.
 
+mod diffusion;
 mod fast_summation;
 mod integrators;
 mod lyapunov;
 mod md;
 mod poisson;
 
+pub use diffusion::diffusion;
 pub use fast_summation::fast_summation;
 pub use integrators::integrators;
 pub use lyapunov::lyapunov;
@@ -93,8 +95,16 @@ pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
         "lyapunov" => Some(lyapunov(clock)),
         "poisson" => Some(poisson(clock)),
         "fast_summation" => Some(fast_summation(clock)),
+        "diffusion" => Some(diffusion(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 5] = ["integrators", "md", "lyapunov", "poisson", "fast_summation"];
+pub const NAMES: [&str; 6] = [
+    "integrators",
+    "md",
+    "lyapunov",
+    "diffusion",
+    "poisson",
+    "fast_summation",
+];

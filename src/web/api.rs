@@ -13,8 +13,8 @@
 use super::dom::Ids;
 use super::host::{self, Shared};
 use crate::page::command::{self, Command};
-use crate::page::request::{self, Request};
 use crate::page::query;
+use crate::page::request::{self, Request};
 use std::cell::Cell;
 use wasm_bindgen::prelude::*;
 
@@ -35,7 +35,12 @@ pub struct SceneHandle {
 /// instead of the compact bar, `steps`, `speed`}). An unknown scene is an
 /// error; bad parameter values are shown as notices, as on the page.
 #[wasm_bindgen(js_name = mountScene)]
-pub fn mount_scene(element: &web_sys::Element, scene: &str, params: JsValue, options: JsValue) -> Result<SceneHandle, JsError> {
+pub fn mount_scene(
+    element: &web_sys::Element,
+    scene: &str,
+    params: JsValue,
+    options: JsValue,
+) -> Result<SceneHandle, JsError> {
     super::panic::install();
     let mut pairs: Vec<(String, String)> = vec![("scene".into(), scene.into())];
     pairs.extend(object_pairs(&params));
@@ -44,10 +49,16 @@ pub fn mount_scene(element: &web_sys::Element, scene: &str, params: JsValue, opt
     if !full {
         pairs.push(("embed".into(), "1".into()));
     }
-    pairs.extend(opts.into_iter().filter(|(k, _)| ["controls", "steps", "speed"].contains(&k.as_str())));
+    pairs.extend(
+        opts.into_iter()
+            .filter(|(k, _)| ["controls", "steps", "speed"].contains(&k.as_str())),
+    );
     let q = query::build(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())));
     let Request::Scene(req) = request::parse(&q) else {
-        return Err(JsError::new(&format!("unknown scene '{scene}'; known: {}", crate::scenes::names())));
+        return Err(JsError::new(&format!(
+            "unknown scene '{scene}'; known: {}",
+            crate::scenes::names()
+        )));
     };
     let n = MOUNTED.with(|m| {
         m.set(m.get() + 1);
@@ -68,7 +79,9 @@ impl SceneHandle {
     }
 
     pub fn step(&self, n: u32) {
-        self.host.borrow_mut().command(Command::Step(n.clamp(1, 100_000) as u64));
+        self.host
+            .borrow_mut()
+            .command(Command::Step(n.clamp(1, 100_000) as u64));
     }
 
     pub fn reset(&self) {
@@ -78,7 +91,10 @@ impl SceneHandle {
     /// Sets parameters from an object of URL values; returns the notices
     /// (clamped or refused values, named).
     pub fn set(&self, params: JsValue) -> Vec<String> {
-        self.host.borrow_mut().command(Command::Set(object_pairs(&params))).notices
+        self.host
+            .borrow_mut()
+            .command(Command::Set(object_pairs(&params)))
+            .notices
     }
 
     /// The state: `{scene, steps, playing, status, diverged, params, observables}`.
@@ -112,10 +128,13 @@ fn object_pairs(v: &JsValue) -> Vec<(String, String)> {
         return Vec::new();
     };
     let text: String = text.into();
-    let Ok(serde_json::Value::Object(map)) = serde_json::from_str::<serde_json::Value>(&text) else {
+    let Ok(serde_json::Value::Object(map)) = serde_json::from_str::<serde_json::Value>(&text)
+    else {
         return Vec::new();
     };
-    map.into_iter().map(|(k, v)| (k, command::raw_value(&v))).collect()
+    map.into_iter()
+        .map(|(k, v)| (k, command::raw_value(&v)))
+        .collect()
 }
 
 fn json_to_js(v: &serde_json::Value) -> JsValue {
