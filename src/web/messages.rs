@@ -20,18 +20,29 @@ pub fn framed() -> bool {
         .is_some_and(|p| p != window())
 }
 
-/// Posts a JSON value to the embedding page.
-pub fn post(message: &Value) {
+/// Posts a JSON value to the embedding page: to any origin, or only to
+/// the `origins` the page was told to trust (`origin=`).
+pub fn post(message: &Value, origins: &[String]) {
     let Ok(Some(parent)) = window().parent() else {
         return;
     };
-    if let Ok(js) = js_sys::JSON::parse(&message.to_string()) {
+    let Ok(js) = js_sys::JSON::parse(&message.to_string()) else {
+        return;
+    };
+    if origins.is_empty() {
         let _ = parent.post_message(&js, "*");
+    }
+    for o in origins {
+        // A page of another origin does not receive it: no leak, no error.
+        let _ = parent.post_message(&js, o);
     }
 }
 
-pub fn error(message: &str) {
-    post(&json!({ "source": "particle-lab", "type": "error", "message": message }));
+pub fn error(message: &str, origins: &[String]) {
+    post(
+        &json!({ "source": "particle-lab", "type": "error", "message": message }),
+        origins,
+    );
 }
 
 /// Listens for commands from the embedding page.
@@ -42,9 +53,19 @@ pub fn listen(host: &Shared) {
             .ok()
             .and_then(|s| s.as_string())
             .unwrap_or_default();
+        let origins = host.borrow().origins().to_vec();
+        let trusted = origins.is_empty() || origins.iter().any(|o| *o == e.origin());
         match command::from_message(&text) {
             None => {}
-            Some(Err(why)) => error(&why),
+            Some(_) if !trusted => {
+                let why = format!(
+                    "messages from {} are not obeyed: origin= allows {}",
+                    e.origin(),
+                    origins.join(", ")
+                );
+                error(&why, &origins);
+            }
+            Some(Err(why)) => error(&why, &origins),
             Some(Ok(c)) => host.borrow_mut().obey(c),
         }
     });

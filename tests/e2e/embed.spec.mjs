@@ -144,3 +144,31 @@ test('inside a frame: fullscreen only where allowed, Share and Embed never throw
   await page.waitForTimeout(300);
   expect(errors).toEqual([]);
 });
+
+test('origin= obeys only the named pages; malformed messages are answered; sandbox="allow-scripts" works', async ({ watched }) => {
+  const { page, errors } = watched;
+  await page.goto('./');
+  await page.setContent(`<!doctype html><link rel="icon" href="data:,">
+    <iframe id="strict" src="/?scene=stability&embed=1&origin=https://course.example" width="600" height="400" title="strict"></iframe>
+    <iframe id="boxed" sandbox="allow-scripts" src="/?scene=stability&embed=1" width="600" height="400" title="boxed"></iframe>
+    <script src="/embed.js"></script>`);
+  await page.evaluate(() => {
+    window.problems = [];
+    window.states = [];
+    window.addEventListener('message', (e) => {
+      if (e.data && e.data.type === 'error') problems.push(e.data.message);
+    });
+    window.boxed = ParticleLab.attach(document.getElementById('boxed'), (s) => states.push(s), (e) => problems.push(e));
+  });
+  await page.frameLocator('#strict').locator('canvas#figure[data-steps]').waitFor();
+  // The strict frame posts only to its trusted origin: this page hears nothing, and its commands are refused.
+  await page.evaluate(() => document.getElementById('strict').contentWindow.postMessage({ target: 'particle-lab', type: 'step', n: 3 }, '*'));
+  await page.waitForTimeout(500);
+  await expect(page.frameLocator('#strict').locator('#obs-steps')).toHaveText('0');
+  // The sandboxed frame (an opaque origin) runs and obeys.
+  await page.evaluate(() => boxed.step(2));
+  await expect.poll(() => page.evaluate(() => window.states.at(-1)?.steps)).toBe(2);
+  await page.evaluate(() => document.getElementById('boxed').contentWindow.postMessage({ target: 'particle-lab', type: 'set' }, '*'));
+  await expect.poll(() => page.evaluate(() => window.problems.join(' | '))).toContain("a 'set' message needs");
+  expect(errors).toEqual([]);
+});

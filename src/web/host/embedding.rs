@@ -12,17 +12,16 @@ impl Host {
     pub(crate) fn obey(&mut self, command: Command) {
         let out = self.command(command);
         if !out.notices.is_empty() {
-            messages::post(&json!({
-                "source": "particle-lab", "type": "notes", "notes": out.notices
-            }));
+            let notes = json!({ "source": "particle-lab", "type": "notes", "notes": out.notices });
+            messages::post(&notes, &self.session.origins);
         }
     }
 
     /// Tells the embedding page the scene listens.
     pub(super) fn post_ready(&self) {
-        messages::post(&json!({
-            "source": "particle-lab", "type": "ready", "scene": self.session.spec().name
-        }));
+        let ready =
+            json!({ "source": "particle-lab", "type": "ready", "scene": self.session.spec().name });
+        messages::post(&ready, &self.session.origins);
     }
 
     /// The state message for the embedding page and the page's listeners
@@ -35,7 +34,7 @@ impl Host {
         self.last_post = now;
         let state = self.state_json();
         if self.framed {
-            messages::post(&state);
+            messages::post(&state, &self.session.origins);
         }
         if !self.listeners.is_empty() {
             let js = js_sys::JSON::parse(&state.to_string()).unwrap_or(wasm_bindgen::JsValue::NULL);
@@ -43,6 +42,11 @@ impl Host {
                 let _ = f.call1(&wasm_bindgen::JsValue::NULL, &js);
             }
         }
+    }
+
+    /// The origins whose messages are obeyed (all when empty).
+    pub fn origins(&self) -> &[String] {
+        &self.session.origins
     }
 
     /// Calls `f(state)` after drawings, like a state message.
