@@ -164,25 +164,32 @@ impl DrawingBackend for MeasuredCanvas<'_> {
         text: &str,
         style: &T,
     ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
-        // The font string plotters_canvas draws with.
-        let font = format!(
-            "{} {}px {}",
-            style.style().as_str(),
-            style.size(),
-            style.family().as_str()
-        );
-        let key = (font, text.to_string());
-        if let Some(&size) = self.sizes.borrow().get(&key) {
-            return Ok(size);
-        }
-        self.context.set_font(&key.0);
-        let width = self
-            .context
-            .measure_text(text)
-            .map_or(0.0, |m| m.width())
-            .ceil() as u32;
-        let size = (width, (LINE_HEIGHT * style.size()).round() as u32);
-        self.sizes.borrow_mut().insert(key, size);
-        Ok(size)
+        Ok(measure_text(&self.context, self.sizes, text, style))
     }
+}
+
+/// The size of `text` in `style` as the canvas draws it, from the cache or
+/// by `measureText` (then cached): what plotters asks to lay text out.
+pub fn measure_text<T: BackendTextStyle>(
+    context: &CanvasRenderingContext2d,
+    sizes: &TextSizes,
+    text: &str,
+    style: &T,
+) -> (u32, u32) {
+    // The font string plotters_canvas draws with.
+    let font = format!(
+        "{} {}px {}",
+        style.style().as_str(),
+        style.size(),
+        style.family().as_str()
+    );
+    let key = (font, text.to_string());
+    if let Some(&size) = sizes.borrow().get(&key) {
+        return size;
+    }
+    context.set_font(&key.0);
+    let width = context.measure_text(text).map_or(0.0, |m| m.width()).ceil() as u32;
+    let size = (width, (LINE_HEIGHT * style.size()).round() as u32);
+    sizes.borrow_mut().insert(key, size);
+    size
 }

@@ -10,6 +10,7 @@ mod gallery;
 pub mod host;
 mod messages;
 mod panic;
+mod svg;
 
 use crate::page::request::{self, Request};
 use wasm_bindgen::prelude::*;

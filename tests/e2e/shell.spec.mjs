@@ -102,7 +102,7 @@ test('the canvas is sharp at device pixel ratio 2', async ({ watched }) => {
   expect(size.w).toBe(Math.round(size.css * 2));
 });
 
-test('PNG and CSV exports download the canvas and the series', async ({ watched }) => {
+test('PNG, SVG and CSV exports download the figure and the series', async ({ watched }) => {
   const { page } = watched;
   await page.goto('./?scene=stability&scheme=rk4');
   await sceneReady(page);
@@ -113,4 +113,9 @@ test('PNG and CSV exports download the canvas and the series', async ({ watched 
   expect(text).toContain('# series trajectory');
   const [png] = await Promise.all([page.waitForEvent('download'), page.locator('#png').click()]);
   expect(png.suggestedFilename()).toBe('stability.png');
+  const [svg] = await Promise.all([page.waitForEvent('download'), page.locator('#svg').click()]);
+  expect(svg.suggestedFilename()).toBe('stability.svg');
+  const doc = await (await svg.createReadStream()).toArray().then((b) => Buffer.concat(b).toString());
+  expect(doc).toMatch(/^<svg/);
+  expect(doc).toContain('stability regions');
 });

@@ -31,6 +31,7 @@ pub struct Toolbar {
     pub share: Element,
     pub embed: Element,
     pub png: Element,
+    pub svg: Element,
     pub csv: Element,
     pub fullscreen: Element,
     /// Embedded: show or hide the readouts and the parameters.
@@ -166,6 +167,7 @@ fn toolbar(req: &SceneRequest, ids: &Ids) -> (Element, Toolbar) {
     let share = button(&more, &ids.of("share"), "Share");
     let embed = button(&more, &ids.of("embed"), "Embed");
     let png = button(&more, &ids.of("png"), "PNG");
+    let svg = button(&more, &ids.of("svg"), "SVG");
     let csv = button(&more, &ids.of("csv"), "CSV");
     append(&bar, &more);
     let show_readouts = button(&bar, &ids.of("show-readouts"), "Readouts");
@@ -204,6 +206,7 @@ fn toolbar(req: &SceneRequest, ids: &Ids) -> (Element, Toolbar) {
         share,
         embed,
         png,
+        svg,
         csv,
         fullscreen,
         show_readouts,

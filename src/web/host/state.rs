@@ -68,6 +68,38 @@ impl Host {
         download(&href, &format!("{}.csv", self.session.spec().name));
     }
 
+    /// The figure as SVG at the canvas's CSS size, laid out as on screen.
+    pub(super) fn export_svg(&self) {
+        let canvas = &self.els.canvas;
+        let size = (
+            canvas.client_width().max(1) as u32,
+            canvas.client_height().max(1) as u32,
+        );
+        let Some(context) = canvas
+            .get_context("2d")
+            .ok()
+            .flatten()
+            .and_then(|c| c.dyn_into::<web_sys::CanvasRenderingContext2d>().ok())
+        else {
+            return;
+        };
+        match crate::web::svg::figure_svg(
+            &self.session.run.figure(),
+            size,
+            &context,
+            &self.text_sizes,
+        ) {
+            Ok(svg) => {
+                let href = format!(
+                    "data:image/svg+xml;charset=utf-8,{}",
+                    js_sys::encode_uri_component(&svg)
+                );
+                download(&href, &format!("{}.svg", self.session.spec().name));
+            }
+            Err(e) => self.show_notices(&[format!("the SVG could not be drawn: {e}")]),
+        }
+    }
+
     pub(super) fn export_png(&self) {
         if let Ok(href) = self.els.canvas.to_data_url() {
             download(&href, &format!("{}.png", self.session.spec().name));

@@ -13,11 +13,11 @@ pub(super) fn wire(host: &Shared) {
         let h = host.borrow();
         let t = &h.els.toolbar;
         let buttons = [
-            &t.play, &t.step, &t.reset, &t.share, &t.embed, &t.png, &t.csv,
+            &t.play, &t.step, &t.reset, &t.share, &t.embed, &t.png, &t.svg, &t.csv,
         ];
         (buttons.map(Element::clone), h.els.status_reset.clone())
     };
-    let [play, step, reset, share, embed, png, csv] = t;
+    let [play, step, reset, share, embed, png, svg, csv] = t;
     command_on(host, &play, || Command::Toggle);
     command_on(host, &step, || Command::Step(1));
     command_on(host, &reset, || Command::Reset);
@@ -28,6 +28,8 @@ pub(super) fn wire(host: &Shared) {
     on(&embed, "click", move |_| h.borrow().share(true));
     let h = host.clone();
     on(&png, "click", move |_| h.borrow().export_png());
+    let h = host.clone();
+    on(&svg, "click", move |_| h.borrow().export_svg());
     let h = host.clone();
     on(&csv, "click", move |_| h.borrow().export_csv());
     let h = host.clone();
