@@ -49,7 +49,10 @@ pub struct Toolbar {
 pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
     let spec = req.spec;
     let page = el("div", if req.embed { "scene embed" } else { "scene" }, "");
-    if !req.embed {
+    if req.embed {
+        // No visible header in a frame, but a heading for screen readers.
+        append(&page, &el("h1", "sr-only", spec.title));
+    } else {
         append(&page, &header(spec));
     }
     let notices = el("div", "notices", "");

@@ -1,0 +1,31 @@
+// An accessibility audit of the gallery and every scene (axe-core, WCAG 2
+// A and AA rules and best practice): no moderate, serious or critical
+// violation.
+import { test, expect, sceneReady } from './fixtures.mjs';
+import { createRequire } from 'node:module';
+
+const axePath = createRequire(import.meta.url).resolve('axe-core/axe.min.js');
+
+async function audit(page) {
+  await page.addScriptTag({ path: axePath });
+  const result = await page.evaluate(() => window.axe.run(document, { runOnly: ['wcag2a', 'wcag2aa', 'best-practice'] }));
+  return result.violations
+    .filter((v) => v.impact !== 'minor')
+    .map((v) => `${v.id} (${v.impact}): ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
+}
+
+test('the gallery and every scene pass the audit', async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.goto('./');
+  await page.locator('a.card').first().waitFor();
+  const problems = (await audit(page)).map((p) => `gallery: ${p}`);
+  const scenes = await page.locator('a.card').evaluateAll((cards) => cards.map((c) => c.dataset.scene));
+  for (const s of scenes) {
+    for (const q of [`?scene=${s}`, `?scene=${s}&embed=1`]) {
+      await page.goto(`./${q}`);
+      await sceneReady(page);
+      problems.push(...(await audit(page)).map((p) => `${q}: ${p}`));
+    }
+  }
+  expect(problems).toEqual([]);
+});
