@@ -75,7 +75,7 @@ test('embed mode shows the scene without page chrome, and Embed gives an iframe'
   await page.goto('./?scene=stability&embed=1');
   await sceneReady(page);
   await expect(page.locator('.scene-head')).toHaveCount(0);
-  await expect(page.locator('h1:visible')).toHaveCount(0);
+  expect(await page.locator('h1').evaluate((e) => e.getBoundingClientRect().width)).toBeLessThanOrEqual(1);
   await expect(page.locator('h1.sr-only')).toHaveText('Stability regions');
   await expect(page.locator('canvas#figure')).toBeVisible();
   expect(errors).toEqual([]);
