@@ -5,6 +5,7 @@
 //! input) and every text box (for the layout checks).
 
 use super::axes::{self, Frame, Reserve, Sizes};
+use super::field::Raster;
 use super::legend::{Ink, Legend, Place};
 use super::text::{Painter, Rect, TextBox};
 use super::{colorbar, items, layout, Figure, Panel};
@@ -62,11 +63,23 @@ pub struct Drawing {
 }
 
 /// Draws every panel. `dpr` is the device pixel ratio: canvas pixels per
-/// CSS pixel (fonts and margins are chosen in CSS pixels).
+/// CSS pixel (fonts and margins are chosen in CSS pixels). Fields are
+/// drawn as rectangles here.
 pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     fig: &Figure,
     dpr: f64,
+) -> Result<Drawing, String> {
+    draw_on(root, fig, dpr, Raster::Cells)
+}
+
+/// [`draw`], with fields drawn as `raster` says: `Raster::Bitmap` on a
+/// backend that blits fast (a canvas, a PNG).
+pub fn draw_on<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    fig: &Figure,
+    dpr: f64,
+    raster: Raster,
 ) -> Result<Drawing, String> {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let (w, h) = root.dim_in_pixel();
@@ -80,7 +93,7 @@ pub fn draw<DB: DrawingBackend>(
     };
     for (panel, css) in fig.panels.iter().zip(&arrangement.frames) {
         let outer = Rect::new(css.x0 * dpr, css.y0 * dpr, css.x1 * dpr, css.y1 * dpr);
-        let (layout, boxes) = draw_panel(&mut painter, panel, outer)
+        let (layout, boxes) = draw_panel(&mut painter, panel, outer, raster)
             .map_err(|e| format!("panel {}: {e}", panel.id))?;
         drawing.layouts.push(layout);
         drawing.panels.push(boxes);
@@ -98,6 +111,7 @@ fn draw_panel<DB: DrawingBackend>(
     p: &mut Painter<DB>,
     panel: &Panel,
     outer: Rect,
+    raster: Raster,
 ) -> Result<(PanelLayout, PanelBoxes), String> {
     let sizes = Sizes::for_panel(outer.width() / p.dpr, outer.height() / p.dpr);
     let bar = panel
@@ -129,7 +143,7 @@ fn draw_panel<DB: DrawingBackend>(
         legend = Some((l, ink));
     }
     axes::draw_grid(p, &f)?;
-    items::draw_shapes(p, panel, &f.to_px)?;
+    items::draw_shapes(p, panel, &f.to_px, raster)?;
     if panel.mesh {
         axes::draw_axes(p, panel, &f, &sizes)?;
     }

@@ -154,11 +154,22 @@ pub enum Item {
         color: Rgba,
         label: Option<String>,
     },
-    /// A text label anchored at its left baseline.
+    /// A text label anchored at its top left corner.
     Text {
         at: (f64, f64),
         text: String,
         color: Rgba,
+    },
+    /// A field on a regular grid of `nx` x `ny` cells covering `extent`
+    /// [x0, y0, x1, y1], row by row from y0, coloured by `scale`: drawn as
+    /// a bitmap where the backend blits fast (a canvas, a PNG), as bands of
+    /// rectangles elsewhere (SVG).
+    Field {
+        values: Vec<f64>,
+        nx: usize,
+        ny: usize,
+        extent: [f64; 4],
+        scale: ColorScale,
     },
 }
 

@@ -3,6 +3,7 @@
 
 use super::axes::{Sizes, Transform};
 use super::clip::{clip_polyline, clip_rect};
+use super::field::{self, Raster};
 use super::legend::{Entry, Ink, Swatch};
 use super::text::{Anchor, Drawn, Painter, Role};
 use super::{Item, Panel, Rgba};
@@ -30,7 +31,7 @@ pub fn entries(panel: &Panel) -> Vec<Entry> {
                 Item::Line { label, color, .. } => (label, color, Swatch::Line),
                 Item::Markers { label, color, .. } => (label, color, Swatch::Marker),
                 Item::Rects { label, color, .. } => (label, color, Swatch::Area),
-                Item::Text { .. } => return None,
+                Item::Text { .. } | Item::Field { .. } => return None,
             };
             label.as_ref().map(|l| Entry {
                 text: l.clone(),
@@ -82,6 +83,17 @@ pub fn ink(panel: &Panel, t: &Transform, dpr: f64) -> Ink {
                     ));
                 }
             }
+            Item::Field { extent, .. } => {
+                if let Some(r) = clip_rect(*extent, bounds(t)) {
+                    let (a, b) = (t.map((r[0], r[1])), t.map((r[2], r[3])));
+                    ink.areas.push(super::text::Rect::new(
+                        a.0.min(b.0),
+                        a.1.min(b.1),
+                        a.0.max(b.0),
+                        a.1.max(b.1),
+                    ));
+                }
+            }
             Item::Text { .. } => {}
         }
     }
@@ -92,8 +104,13 @@ fn inside(((x0, x1), (y0, y1)): Bounds, (x, y): (f64, f64)) -> bool {
     x >= x0 && x <= x1 && y >= y0 && y <= y1
 }
 
-/// Draws every item but text, in order.
-pub fn draw_shapes<DB: DrawingBackend>(p: &mut Painter<DB>, panel: &Panel, t: &Transform) -> Drawn {
+/// Draws every item but text, in order; fields as `raster` says.
+pub fn draw_shapes<DB: DrawingBackend>(
+    p: &mut Painter<DB>,
+    panel: &Panel,
+    t: &Transform,
+    raster: Raster,
+) -> Drawn {
     let px = |v: u32| ((v as f64 * p.dpr).round() as u32).max(1);
     for item in &panel.items {
         let drawn = match item {
@@ -143,6 +160,21 @@ pub fn draw_shapes<DB: DrawingBackend>(p: &mut Painter<DB>, panel: &Panel, t: &T
                     Circle::new((x.round() as i32, y.round() as i32), r, style)
                 });
                 draw_all(p.area, dots)
+            }
+            Item::Field {
+                values,
+                nx,
+                ny,
+                extent,
+                scale,
+            } => {
+                let grid = field::Grid {
+                    values,
+                    nx: *nx,
+                    ny: *ny,
+                    extent: *extent,
+                };
+                field::draw(p.area, &grid, scale, t, raster)
             }
             Item::Text { .. } => Ok(()),
         };

@@ -11,6 +11,7 @@ pub mod boxes;
 pub mod chart;
 mod clip;
 mod colorbar;
+pub mod field;
 pub mod figure;
 mod items;
 pub mod layout;

@@ -3,6 +3,7 @@
 //! measures, for the layout checks.
 
 use super::chart::{self, Drawing};
+use super::field::Raster;
 use super::Figure;
 use plotters::prelude::*;
 use plotters_backend::{BackendColor, BackendCoord, BackendStyle, DrawingErrorKind};
@@ -54,7 +55,7 @@ pub fn save(fig: &Figure, path: &Path, size: Size) -> Result<(), String> {
         }
         "png" => {
             let root = BitMapBackend::new(path, px(size.scale)).into_drawing_area();
-            chart::draw(&root, fig, size.scale)?;
+            chart::draw_on(&root, fig, size.scale, Raster::Bitmap)?;
             root.present().map_err(|e| e.to_string())
         }
         _ => Err(format!(

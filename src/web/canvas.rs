@@ -154,9 +154,25 @@ impl DrawingBackend for MeasuredCanvas<'_> {
         self.flush();
         self.inner.draw_text(text, style, pos)
     }
-    fn blit_bitmap(&mut self, pos: BackendCoord, size: (u32, u32), src: &[u8]) -> Drawn {
+    /// A bitmap (a field) in one putImageData, not pixel by pixel as
+    /// plotters_canvas would.
+    fn blit_bitmap(&mut self, pos: BackendCoord, (w, h): (u32, u32), src: &[u8]) -> Drawn {
         self.flush();
-        self.inner.blit_bitmap(pos, size, src)
+        let mut rgba = Vec::with_capacity((w * h * 4) as usize);
+        for px in src.chunks_exact(3) {
+            rgba.extend_from_slice(&[px[0], px[1], px[2], 255]);
+        }
+        let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+            wasm_bindgen::Clamped(&rgba),
+            w,
+            h,
+        );
+        if let Ok(image) = image {
+            let _ = self
+                .context
+                .put_image_data(&image, pos.0 as f64, pos.1 as f64);
+        }
+        Ok(())
     }
 
     fn estimate_text_size<T: BackendTextStyle>(

@@ -4,6 +4,7 @@
 
 use super::Host;
 use crate::render::chart::{self, Drawing};
+use crate::render::field::Raster;
 use crate::web::canvas::MeasuredCanvas;
 use crate::web::dom::{attr, show, window};
 use plotters::prelude::IntoDrawingArea;
@@ -46,7 +47,7 @@ impl Host {
         }
         if let Some(backend) = MeasuredCanvas::new(canvas, &self.text_sizes) {
             let root = backend.into_drawing_area();
-            match chart::draw(&root, &fig, dpr) {
+            match chart::draw_on(&root, &fig, dpr, Raster::Bitmap) {
                 Ok(drawing) => {
                     self.layouts = drawing.layouts.clone();
                     LAST.with(|l| *l.borrow_mut() = drawing);
