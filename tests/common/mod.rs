@@ -121,9 +121,13 @@ pub const CASES: [Case; 13] = [
 const ALL_INTEGRATORS: &str = "euler,implicit_euler,trapezoidal,ab2,ab3,two_step_leapfrog,leapfrog,\
     stormer_verlet,velocity_verlet,position_verlet,velocity_corrected_verlet,rk4,williamson_rk3,respa";
 
-/// FNV-1a over the report's JSON text: floats print shortest-round-trip,
-/// so equal text means equal bits.
+/// Per case, two FNV-1a digests: of the series (every cell's bits, row by
+/// row, series by series) and of the observables (each number's bits, a
+/// yes/no as 1 or 0, a missing value as NaN), plus the divergence step.
+/// Numbers, not the JSON text: renaming a scheme, a column or a readout
+/// does not change a digest, a changed trajectory does.
 pub fn digest() -> String {
+    use particle_lab::scenes::Status;
     CASES
         .iter()
         .map(|(scene, set, steps)| {
@@ -137,10 +141,37 @@ pub fn digest() -> String {
             // A clock that never moves: the sweeps run in one slice, and
             // nothing that depends on wall time enters the digest.
             run.finish_work(&|| 0.0);
-            let text = run.report(Vec::new()).to_json().to_string();
-            let h = fnv1a(text.as_bytes());
-            format!("{scene} {steps} {h:016x} {}\n", text.len())
+            let cells: Vec<f64> = run
+                .series()
+                .iter()
+                .flat_map(|s| s.rows.iter().flatten().copied().collect::<Vec<_>>())
+                .collect();
+            let readings: Vec<f64> = run.observables().iter().map(reading_number).collect();
+            let diverged = match run.status() {
+                Status::Ok => 0,
+                Status::Diverged { step, .. } => *step,
+            };
+            format!(
+                "{scene} {steps} series {:016x} observables {:016x} cells {} diverged {diverged}\n",
+                fnv1a(&bits(&cells)),
+                fnv1a(&bits(&readings)),
+                cells.len(),
+            )
         })
+        .collect()
+}
+
+/// An observable as the number the digest hashes.
+fn reading_number(o: &particle_lab::scenes::Observable) -> f64 {
+    o.value
+}
+
+/// Little-endian bits of each value, every NaN as the one quiet NaN.
+fn bits(values: &[f64]) -> Vec<u8> {
+    values
+        .iter()
+        .map(|v| if v.is_nan() { f64::NAN } else { *v })
+        .flat_map(|v| v.to_bits().to_le_bytes())
         .collect()
 }
 
