@@ -571,3 +571,74 @@ fn remeshing_beale_view_shows_the_iteration_slow_and_rough_where_remeshing_is_no
     // And its strengths oscillate where the remeshed ones follow u (measured 8.5 against 4.4).
     assert!(total_variation(&wide, 1) > 1.5 * total_variation(&wide, 2));
 }
+
+/// Issue 19: a cutoff beyond half the box is one rule in every MD scene:
+/// clamped to the largest the minimum image allows, said in "notes", and
+/// the value used is the one "params" shows.
+#[test]
+fn a_cutoff_beyond_half_the_box_is_clamped_noted_and_shown() {
+    let cases: [(&[&str], f64); 3] = [
+        // fcc 2^3 cells at rho 0.8442: edge 2 (4 / rho)^(1/3) = 3.362.
+        (
+            &["md", "--set", "cells=2", "--set", "rc=2.5"],
+            2.0 * (4.0f64 / 0.8442).cbrt(),
+        ),
+        // 64 atoms at rho 1.1: edge (64 / 1.1)^(1/3) = 3.875.
+        (
+            &[
+                "lyapunov",
+                "--set",
+                "atoms=64",
+                "--set",
+                "density=1.1",
+                "--set",
+                "equilibrate=0",
+            ],
+            (64.0f64 / 1.1).cbrt(),
+        ),
+        // 16 atoms at rho 0.9: a 4 x 2 hexagonal lattice, shorter side 2 sqrt(3) a = 3.924.
+        (
+            &[
+                "neighbours",
+                "--set",
+                "n=16",
+                "--set",
+                "density=0.9",
+                "--set",
+                "rc=4",
+            ],
+            2.0 * 3f64.sqrt() * (2.0 / (0.9 * 3f64.sqrt())).sqrt(),
+        ),
+    ];
+    for (args, edge) in cases {
+        let mut full = vec!["run"];
+        full.extend_from_slice(args);
+        let v = json(&full);
+        let rc = v["params"]["rc"].as_f64().unwrap();
+        assert!(
+            (rc - 0.5 * edge).abs() < 1e-9,
+            "{args:?}: params show rc = {rc}, half the box is {}",
+            0.5 * edge
+        );
+        let notes = v["notes"].to_string();
+        assert!(
+            notes.contains("rc = ") && notes.contains("half the box"),
+            "{args:?}: {notes}"
+        );
+    }
+    // The energy is the one at the rc shown: the same run with that rc asked for.
+    let clamped = json(&["run", "md", "--set", "cells=2", "--set", "rc=2.5"]);
+    let shown = clamped["params"]["rc"].as_f64().unwrap().to_string();
+    let asked = json(&[
+        "run",
+        "md",
+        "--set",
+        "cells=2",
+        "--set",
+        &format!("rc={shown}"),
+    ]);
+    assert_eq!(
+        clamped["observables"]["e_pair"],
+        asked["observables"]["e_pair"]
+    );
+}
