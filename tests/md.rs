@@ -4,6 +4,7 @@
 use particle_lab::integrators::verlet::VelocityVerlet;
 use particle_lab::integrators::{Integrator, Problem};
 use particle_lab::md::dynamics::LjProblem;
+use particle_lab::md::geometry::*;
 use particle_lab::md::lattice::{fcc, hexagonal, thermalise};
 use particle_lab::md::neighbours::*;
 use particle_lab::md::rng::SplitMix64;
@@ -11,10 +12,7 @@ use particle_lab::md::thermo::thermo;
 use particle_lab::md::{Cutoff, LennardJones, System};
 
 fn geometry(s: &System) -> Geometry {
-    Geometry {
-        dim: s.dim,
-        edge: s.edge,
-    }
+    s.geometry()
 }
 
 fn forces(s: &System, lj: &LennardJones, search: &mut dyn NeighbourSearch) -> Forces {

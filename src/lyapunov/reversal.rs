@@ -8,7 +8,7 @@
 //! One forward run serves every T: at each T a copy goes back.
 
 use super::twins::separation_of;
-use crate::md::neighbours::Geometry;
+use crate::md::geometry::Geometry;
 use crate::md::nve::Trajectory;
 
 pub struct Reversal {

@@ -2,7 +2,7 @@
 //! velocities changed by +eps and -eps (so the total momentum stays zero),
 //! stepped together, the separation recorded every step.
 
-use crate::md::neighbours::Geometry;
+use crate::md::geometry::Geometry;
 use crate::md::nve::{Nve, Scheme, Trajectory};
 use crate::md::{LennardJones, System};
 
@@ -94,10 +94,7 @@ impl Twins {
         twin.kick(perturbed[0] * s.dim, eps);
         twin.kick(perturbed[1] * s.dim, -eps);
         let mut twins = Twins {
-            geometry: Geometry {
-                dim: s.dim,
-                edge: s.edge,
-            },
+            geometry: s.geometry(),
             reference,
             twin,
             perturbed,

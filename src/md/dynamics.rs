@@ -3,8 +3,9 @@
 //! neighbour search keeps state (cell lists, the Verlet list), hence the
 //! interior mutability behind `&self`.
 
+use super::geometry::Geometry;
 use super::lattice::{fcc, thermalise};
-use super::neighbours::{Forces, Geometry, NeighbourSearch, VerletList};
+use super::neighbours::{Forces, NeighbourSearch, VerletList};
 use super::{Cutoff, LennardJones, System};
 use crate::integrators::Problem;
 use std::cell::RefCell;
@@ -93,12 +94,8 @@ impl Problem for LjProblem {
 pub fn in_lj(cells: usize) -> (System, LjProblem) {
     let mut s = fcc(cells, 0.8442);
     thermalise(&mut s, 1.44, 87287);
-    let g = Geometry {
-        dim: 3,
-        edge: s.edge,
-    };
     let p = LjProblem::new(
-        g,
+        s.geometry(),
         LennardJones::new(2.5, Cutoff::Truncated),
         Box::new(VerletList::new(0.3)),
     );

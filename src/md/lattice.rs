@@ -3,8 +3,14 @@
 //! momentum scaled to a temperature (dim N - dim degrees of freedom, as
 //! LAMMPS counts them).
 
+use super::geometry::Geometry;
 use super::rng::SplitMix64;
 use super::System;
+
+/// The box of [`fcc`]: edge cells (4 / rho)^(1/3).
+pub fn fcc_geometry(cells: usize, density: f64) -> Geometry {
+    Geometry::cubic(cells as f64 * libm::cbrt(4.0 / density))
+}
 
 /// An fcc lattice of cells^3 cubic cells (4 atoms each) at density rho.
 pub fn fcc(cells: usize, density: f64) -> System {
@@ -38,6 +44,11 @@ pub fn fcc(cells: usize, density: f64) -> System {
     }
 }
 
+/// The box of [`simple_cubic`]: edge (N / rho)^(1/3).
+pub fn simple_cubic_geometry(atoms: usize, density: f64) -> Geometry {
+    Geometry::cubic(libm::cbrt(atoms as f64 / density))
+}
+
 /// N atoms on a simple cubic lattice of m^3 sites, m = ceil(N^(1/3)), at
 /// density rho: all sites for a cube number (10^3 in Example 1.5), else
 /// N sites chosen by `seed` so the vacancies are spread through the box.
@@ -46,7 +57,7 @@ pub fn simple_cubic(atoms: usize, density: f64, seed: u64) -> System {
     while m * m * m < atoms {
         m += 1;
     }
-    let l = libm::cbrt(atoms as f64 / density);
+    let l = simple_cubic_geometry(atoms, density).edge[0];
     let a = l / m as f64;
     let mut sites: Vec<usize> = (0..m * m * m).collect();
     // A partial Fisher-Yates shuffle picks the occupied sites.
@@ -72,11 +83,17 @@ pub fn simple_cubic(atoms: usize, density: f64, seed: u64) -> System {
     }
 }
 
+/// The spacings (a, a sqrt 3) of the hexagonal lattice's rectangular cell
+/// of two atoms at density rho.
+fn hexagonal_spacing(density: f64) -> (f64, f64) {
+    let a = libm::sqrt(2.0 / (density * libm::sqrt(3.0)));
+    (a, a * libm::sqrt(3.0))
+}
+
 /// A hexagonal (triangular) lattice of nx by ny rectangular cells of two
 /// atoms each, at density rho.
 pub fn hexagonal(nx: usize, ny: usize, density: f64) -> System {
-    let a = libm::sqrt(2.0 / (density * libm::sqrt(3.0)));
-    let b = a * libm::sqrt(3.0);
+    let (a, b) = hexagonal_spacing(density);
     let mut x = Vec::with_capacity(4 * nx * ny);
     for i in 0..nx {
         for j in 0..ny {
@@ -89,6 +106,30 @@ pub fn hexagonal(nx: usize, ny: usize, density: f64) -> System {
         edge: [nx as f64 * a, ny as f64 * b, 1.0],
         v: vec![0.0; x.len()],
         x,
+    }
+}
+
+/// The cells (nx, ny) of a nearly square 2-D gas of about n atoms.
+fn gas_cells(n: usize) -> (usize, usize) {
+    let ny = ((n as f64 / (2.0 * libm::sqrt(3.0))).sqrt().round() as usize).max(1);
+    ((n / (2 * ny)).max(1), ny)
+}
+
+/// A 2-D gas of about n atoms (the neighbour-search experiments): a nearly
+/// square hexagonal lattice at the density, thermalised from `seed`.
+pub fn gas_2d(n: usize, density: f64, temperature: f64, seed: u64) -> System {
+    let (nx, ny) = gas_cells(n);
+    let mut s = hexagonal(nx, ny, density);
+    thermalise(&mut s, temperature, seed);
+    s
+}
+
+/// The box of [`gas_2d`], without making the gas.
+pub fn gas_2d_geometry(n: usize, density: f64) -> Geometry {
+    let ((nx, ny), (a, b)) = (gas_cells(n), hexagonal_spacing(density));
+    Geometry {
+        dim: 2,
+        edge: [nx as f64 * a, ny as f64 * b, 1.0],
     }
 }
 

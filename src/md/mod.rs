@@ -5,6 +5,7 @@
 //! thermodynamics as LAMMPS reports it.
 
 pub mod dynamics;
+pub mod geometry;
 pub mod lattice;
 pub mod neighbours;
 pub mod nve;

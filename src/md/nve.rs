@@ -9,7 +9,7 @@
 //! exactly the operations of its `crate::integrators` twin, in the same
 //! order, so the two give the same bits (tested in tests/md.rs).
 
-use super::neighbours::Geometry;
+use super::geometry::Geometry;
 use super::pair_forces::{lj_pair_forces, PairSums};
 use super::pair_list::PairList;
 use super::real::Real;
@@ -88,10 +88,7 @@ impl<T: Real> Nve<T> {
         scheme: Scheme,
         dt: f64,
     ) -> Result<Self, String> {
-        let geometry = Geometry {
-            dim: s.dim,
-            edge: s.edge,
-        };
+        let geometry = s.geometry();
         let x: Vec<T> = s.x.iter().map(|&u| T::of(u)).collect();
         let v: Vec<T> = s.v.iter().map(|&u| T::of(u)).collect();
         let zeros = vec![T::ZERO; x.len()];

@@ -4,7 +4,7 @@
 //! so the dimension is a constant, the minimum image is branch-free, and
 //! an atom's own force is summed in registers before it is stored.
 
-use super::neighbours::Geometry;
+use super::geometry::Geometry;
 use super::pair_list::PairList;
 use super::real::Real;
 use super::LennardJones;

@@ -9,7 +9,7 @@
 //! two runs through the same states give the same bits even if one rebuilt
 //! its list at a different step (the Lyapunov twins rely on it).
 
-use super::neighbours::{Cells, Geometry};
+use super::geometry::{Cells, Geometry};
 use super::real::Real;
 
 /// How many cells deep the rebuild's stencil reaches.

@@ -1,5 +1,7 @@
 //! Atoms in a periodic box (minimum image), 2-D or 3-D, unit masses.
 
+use super::geometry::Geometry;
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct System {
     pub dim: usize,
@@ -11,6 +13,14 @@ pub struct System {
 }
 
 impl System {
+    /// The box the atoms live in.
+    pub fn geometry(&self) -> Geometry {
+        Geometry {
+            dim: self.dim,
+            edge: self.edge,
+        }
+    }
+
     pub fn atoms(&self) -> usize {
         self.x.len() / self.dim
     }

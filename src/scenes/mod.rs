@@ -7,6 +7,7 @@
 //! scene's module re-implements any of it.
 
 pub mod integrators;
+mod lj;
 pub mod lyapunov;
 pub mod md;
 pub mod mollifiers;
@@ -99,6 +100,15 @@ pub struct SceneSpec {
     pub thumbnail: (u64, usize),
     /// Steps per animation frame unless the URL says otherwise.
     pub speed: u64,
+    /// Corrections one parameter needs because of others (a cutoff longer
+    /// than the box allows): applied before the scene is built, each said
+    /// in a note; the values shown are then the values used.
+    pub settle: fn(&mut Params) -> Vec<String>,
+}
+
+/// The `settle` of a scene whose parameters never need each other.
+pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
+    Vec::new()
 }
 
 /// Every scene, in gallery order.

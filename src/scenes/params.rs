@@ -340,6 +340,15 @@ impl Params {
         }
     }
 
+    /// Sets a number the scene corrected (beyond what its range clamps: a
+    /// cutoff the box cannot hold). Panics on an undeclared name.
+    pub fn correct(&mut self, name: &str, x: f64) {
+        match self.index(name).map(|i| &mut self.values[i]) {
+            Some(Value::Number(v)) => *v = x,
+            other => panic!("parameter {name} is not a declared number: {other:?}"),
+        }
+    }
+
     /// Sets one parameter from raw text: `Ok(Some(note))` if it was clamped.
     pub fn set_raw(&mut self, name: &str, raw: &str) -> Result<Option<String>, ParamError> {
         let Some(i) = self.index(name) else {

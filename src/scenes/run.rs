@@ -14,14 +14,18 @@ pub enum Status {
 
 pub struct Run {
     pub spec: &'static SceneSpec,
+    /// The values in use (after the scene's corrections).
     pub params: Params,
     scene: Box<dyn Scene>,
     steps: u64,
     status: Status,
+    /// What the scene corrected in the values it was given, in words.
+    notes: Vec<String>,
 }
 
 impl Run {
-    pub fn new(spec: &'static SceneSpec, params: Params) -> Self {
+    pub fn new(spec: &'static SceneSpec, mut params: Params) -> Self {
+        let notes = (spec.settle)(&mut params);
         let scene = (spec.build)(&params);
         Run {
             spec,
@@ -29,13 +33,21 @@ impl Run {
             scene,
             steps: 0,
             status: Status::Ok,
+            notes,
         }
+    }
+
+    /// The scene's corrections of the values it was given (a cutoff
+    /// shortened to the box), for the page's notices and the report.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     /// New parameter values: kept in the running scene if only live ones
     /// changed and the scene takes them, else the scene starts over.
     /// True if the run went on.
-    pub fn reconfigure(&mut self, params: Params) -> bool {
+    pub fn reconfigure(&mut self, mut params: Params) -> bool {
+        let notes = (self.spec.settle)(&mut params);
         let only_live = self
             .params
             .iter()
@@ -45,6 +57,7 @@ impl Run {
         let kept = only_live && self.scene.retune(&params);
         if kept {
             self.params = params;
+            self.notes = notes;
         } else {
             *self = Run::new(self.spec, params);
         }
@@ -122,7 +135,10 @@ impl Run {
         }
     }
 
-    pub fn report(&self, notes: Vec<String>) -> Report {
+    /// The report; `notes` are the caller's (values clamped while parsing),
+    /// the scene's own corrections follow them.
+    pub fn report(&self, mut notes: Vec<String>) -> Report {
+        notes.extend(self.notes.iter().cloned());
         Report {
             scene: self.spec.name,
             params: self

@@ -94,6 +94,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (600, 0),
     speed: 1,
+    settle: super::nothing_to_settle,
     build: |p| Box::new(Integrators::new(p)),
 };
 

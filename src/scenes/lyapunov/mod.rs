@@ -13,6 +13,7 @@ use crate::lyapunov::exponent::{self, Fit};
 use crate::lyapunov::liquid::{self, Liquid};
 use crate::lyapunov::reversal::Reversal;
 use crate::lyapunov::twins::{Precision, Twins};
+use crate::md::lattice::simple_cubic_geometry;
 use crate::md::nve::Scheme;
 use crate::md::{Cutoff, LennardJones};
 use crate::render::Figure;
@@ -103,6 +104,10 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (200, 1),
     speed: 8,
+    settle: |p| {
+        let g = simple_cubic_geometry(p.number("atoms") as usize, p.number("density"));
+        super::lj::settle_cutoff(p, &g)
+    },
     build: |p| Box::new(Lyapunov::new(p)),
 };
 
@@ -149,8 +154,7 @@ impl Lyapunov {
     pub fn new(p: &Params) -> Self {
         let atoms = p.number("atoms") as usize;
         let edge = libm::cbrt(atoms as f64 / p.number("density"));
-        // The minimum image needs rc below half the box.
-        let rc = p.number("rc").min(0.49 * edge);
+        let rc = p.number("rc");
         let l = Liquid {
             atoms,
             density: p.number("density"),

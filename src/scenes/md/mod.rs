@@ -9,8 +9,8 @@ use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
 use crate::md::dynamics::LjProblem;
-use crate::md::lattice::{fcc, thermalise};
-use crate::md::neighbours::{Geometry, VerletList};
+use crate::md::lattice::{fcc, fcc_geometry, thermalise};
+use crate::md::neighbours::VerletList;
 use crate::md::thermo::{thermo_of, Thermo};
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
@@ -52,6 +52,10 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (20, 0),
     speed: 1,
+    settle: |p| {
+        let g = fcc_geometry(p.number("cells") as usize, p.number("density"));
+        super::lj::settle_cutoff(p, &g)
+    },
     build: |p| Box::new(Md::new(p)),
 };
 
@@ -80,12 +84,8 @@ impl Md {
             "force_shifted" => Cutoff::ForceShifted,
             _ => Cutoff::Truncated,
         };
-        // The minimum image needs rc below half the box.
-        let rc = p.number("rc").min(0.499 * system.edge[0]);
-        let g = Geometry {
-            dim: 3,
-            edge: system.edge,
-        };
+        let rc = p.number("rc");
+        let g = system.geometry();
         let problem = LjProblem::new(
             g,
             LennardJones::new(rc, cutoff),

@@ -40,6 +40,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (0, 0),
     speed: 1,
+    settle: super::nothing_to_settle,
     build: |p| Box::new(Mollifiers::new(p)),
 };
 

@@ -1,8 +1,9 @@
 //! The cost of one force evaluation as N grows, for every method, measured
 //! with the injected clock (so in the browser it is the browser's cost).
 
-use super::{gas, search, METHODS};
-use crate::md::neighbours::{Forces, Geometry};
+use super::{search, METHODS};
+use crate::md::lattice::gas_2d;
+use crate::md::neighbours::Forces;
 use crate::md::LennardJones;
 use crate::scenes::Series;
 
@@ -54,11 +55,8 @@ impl CostSweep {
             if name == "all_pairs" && n > ALL_PAIRS_MAX {
                 continue;
             }
-            let s = gas(n, self.density, 1.0, 1);
-            let g = Geometry {
-                dim: 2,
-                edge: s.edge,
-            };
+            let s = gas_2d(n, self.density, 1.0, 1);
+            let g = s.geometry();
             let mut finder = search(name, self.cell_factor, self.skin);
             let mut f = Forces::default();
             finder.forces(&g, &self.lj, &s.x, &mut f); // a Verlet list builds here

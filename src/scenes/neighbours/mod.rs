@@ -11,10 +11,9 @@ use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
 use crate::md::dynamics::LjProblem;
-use crate::md::lattice::{hexagonal, thermalise};
-use crate::md::neighbours::{
-    AllPairs, Cells, ChainingMesh, Geometry, LinkedList, NeighbourSearch, VerletList,
-};
+use crate::md::geometry::Cells;
+use crate::md::lattice::{gas_2d, gas_2d_geometry};
+use crate::md::neighbours::{AllPairs, ChainingMesh, LinkedList, NeighbourSearch, VerletList};
 use crate::md::thermo::thermo_of;
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
@@ -61,6 +60,10 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (20, 0),
     speed: 1,
+    settle: |p| {
+        let g = gas_2d_geometry(p.number("n") as usize, p.number("density"));
+        super::lj::settle_cutoff(p, &g)
+    },
     build: |p| Box::new(Neighbours::new(p)),
 };
 
@@ -71,15 +74,6 @@ pub fn search(method: &str, cell_factor: f64, skin: f64) -> Box<dyn NeighbourSea
         "verlet_list" => Box::new(VerletList::new(skin)),
         _ => Box::new(ChainingMesh::new(cell_factor)),
     }
-}
-
-/// A 2-D gas of about n atoms: nx by ny rectangular cells of two atoms.
-pub fn gas(n: usize, density: f64, temperature: f64, seed: u64) -> System {
-    let ny = ((n as f64 / (2.0 * libm::sqrt(3.0))).sqrt().round() as usize).max(1);
-    let nx = (n / (2 * ny)).max(1);
-    let mut s = hexagonal(nx, ny, density);
-    thermalise(&mut s, temperature, seed);
-    s
 }
 
 pub struct Neighbours {
@@ -95,7 +89,7 @@ pub struct Neighbours {
 
 impl Neighbours {
     pub fn new(p: &Params) -> Self {
-        let system = gas(
+        let system = gas_2d(
             p.number("n") as usize,
             p.number("density"),
             p.number("temperature"),
@@ -104,10 +98,7 @@ impl Neighbours {
         let lj = LennardJones::new(p.number("rc"), Cutoff::Shifted);
         let method = p.choice("method").to_string();
         let cell_factor = p.number("cell_factor");
-        let g = Geometry {
-            dim: 2,
-            edge: system.edge,
-        };
+        let g = system.geometry();
         let problem = LjProblem::new(g, lj, search(&method, cell_factor, p.number("skin")));
         let mut integrator = VelocityVerlet::default();
         // The lattice start is never a collision; a failed start shows at the first step.

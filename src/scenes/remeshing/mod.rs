@@ -61,6 +61,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (40, 0),
     speed: 1,
+    settle: super::nothing_to_settle,
     build: |p| Box::new(Remeshing::new(p)),
 };
 

@@ -57,6 +57,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     params: &PARAMS,
     thumbnail: (0, 2),
     speed: 1,
+    settle: super::nothing_to_settle,
     build: |p| Box::new(Roundoff::new(p)),
 };
 
