@@ -3,6 +3,7 @@
 //! runs in a browser; only `web` touches the browser.
 
 pub mod bench;
+pub mod choice;
 pub mod integrators;
 pub mod kernels;
 pub mod lyapunov;
@@ -14,6 +15,7 @@ pub mod render;
 pub mod roundoff;
 pub mod scenes;
 pub mod stability;
+pub mod work;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

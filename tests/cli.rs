@@ -133,7 +133,7 @@ fn csv_has_the_observables_and_every_series() {
         "csv",
     ]);
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.starts_with("# observables\nname,value\n"));
+    assert!(text.starts_with("# observables\nname,value,unit,missing\n"));
     for s in [
         "# series boundary_ab3",
         "# series trajectory",

@@ -10,6 +10,7 @@ pub use integrators::integrators;
 pub use lyapunov::lyapunov;
 pub use md::md;
 
+pub use crate::work::time_per_run;
 use serde_json::{json, Value};
 
 /// A benchmark's result table.
@@ -54,31 +55,6 @@ impl Table {
     pub fn to_json(&self) -> Value {
         json!({ "title": self.title, "columns": self.columns, "rows": self.rows, "total_ms": self.total_ms })
     }
-}
-
-/// Milliseconds per run of `f`: runs are grouped in batches of at least
-/// `batch_ms` each, and the fastest of `batches` batch means is kept, which
-/// discards warm-up (V8 tiers code up while it runs) and outliers, and
-/// stays accurate with a coarse browser clock.
-pub fn time_per_run(
-    clock: &dyn Fn() -> f64,
-    batch_ms: f64,
-    batches: u32,
-    mut f: impl FnMut(),
-) -> f64 {
-    let begin = clock();
-    f();
-    let once = (clock() - begin).max(1e-3);
-    let per_batch = ((batch_ms / once).ceil() as u32).max(1);
-    (0..batches)
-        .map(|_| {
-            let b = clock();
-            for _ in 0..per_batch {
-                f();
-            }
-            (clock() - b) / per_batch as f64
-        })
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// The benchmarks by name.

@@ -7,6 +7,7 @@ pub mod chart;
 pub mod figure;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
+pub mod range;
 
 pub use figure::{
     field_cells, finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba,

@@ -14,42 +14,71 @@ pub mod mollifiers;
 pub mod neighbours;
 pub mod params;
 pub mod query;
+pub mod reading;
 pub mod remeshing;
 pub mod roundoff;
 pub mod run;
+pub mod series;
 pub mod stability;
 
 pub use params::{Kind, ParamSpec, Params, Scale, Value};
+pub use reading::{format_reading, Reading};
 pub use run::{Report, Run, Status};
+pub use series::Series;
 
 use crate::render::Figure;
 
-/// A named number a scene reports (a readout in the browser, a JSON field).
+/// A named reading a scene reports (a readout in the browser, a JSON field).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Observable {
     pub name: String,
     pub label: String,
-    pub value: f64,
-    pub unit: &'static str,
+    pub reading: Reading,
 }
 
 impl Observable {
-    pub fn new(name: impl Into<String>, label: impl Into<String>, value: f64) -> Self {
+    pub fn new(name: impl Into<String>, label: impl Into<String>, reading: Reading) -> Self {
         Observable {
             name: name.into(),
             label: label.into(),
-            value,
-            unit: "",
+            reading,
         }
     }
-}
 
-/// A named table a scene exports (CSV in the browser, JSON from the CLI).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Series {
-    pub name: String,
-    pub columns: Vec<String>,
-    pub rows: Vec<Vec<f64>>,
+    /// A bare number (transitional, until every scene names its units).
+    pub fn legacy(name: impl Into<String>, label: impl Into<String>, value: f64) -> Self {
+        Self::number(name, label, value, "")
+    }
+
+    /// A number with its unit (missing if it is not finite).
+    pub fn number(
+        name: impl Into<String>,
+        label: impl Into<String>,
+        value: f64,
+        unit: &'static str,
+    ) -> Self {
+        Self::new(name, label, Reading::number(value, unit))
+    }
+
+    /// A count or a ratio: a number without a unit.
+    pub fn count(name: impl Into<String>, label: impl Into<String>, value: f64) -> Self {
+        Self::number(name, label, value, "")
+    }
+
+    pub fn flag(name: impl Into<String>, label: impl Into<String>, yes: bool) -> Self {
+        Self::new(name, label, Reading::Flag(yes))
+    }
+
+    /// A value that may not exist yet; `why` says why when it does not.
+    pub fn maybe(
+        name: impl Into<String>,
+        label: impl Into<String>,
+        value: Option<f64>,
+        unit: &'static str,
+        why: impl Into<String>,
+    ) -> Self {
+        Self::new(name, label, Reading::or_missing(value, unit, why))
+    }
 }
 
 /// One running scene.
@@ -83,6 +112,20 @@ pub trait Scene {
     fn drag(&self, _panel: &str, _x: f64, _y: f64) -> Vec<(&'static str, String)> {
         Vec::new()
     }
+
+    /// Parameters that do nothing with the current choices, each with why
+    /// ("eccentricity": "only the Kepler problem has one"): the page greys
+    /// them out.
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        Vec::new()
+    }
+
+    /// Why stepping changes nothing visible in the current view, if it
+    /// does not (a figure that is a function of the parameters alone): the
+    /// page then disables Play and Step.
+    fn still(&self) -> Option<&'static str> {
+        None
+    }
 }
 
 /// A scene's declaration: its name, what it teaches, its parameters and how
@@ -91,6 +134,11 @@ pub struct SceneSpec {
     pub name: &'static str,
     pub title: &'static str,
     pub lesson: &'static str,
+    /// One or two sentences for a first visit: what to do, what to look for.
+    pub try_this: &'static str,
+    /// The units the scene's numbers are in, named once (Lennard-Jones
+    /// reduced units, say); empty where every readout carries its own.
+    pub units: &'static str,
     /// Where it is in the lecture notes.
     pub notes: &'static str,
     pub params: &'static [ParamSpec],

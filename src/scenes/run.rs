@@ -1,7 +1,7 @@
 //! A scene being run: the step counter, the divergence state, and the report
-//! in the JSON/CSV shape of the CLI contract (DESIGN.md).
+//! in the JSON/CSV shape of the CLI contract (README.md, "Command line").
 
-use super::{Observable, Params, Scene, SceneSpec, Series};
+use super::{Observable, Params, Reading, Scene, SceneSpec, Series};
 use crate::render::Figure;
 use serde_json::{json, Map, Value as Json};
 
@@ -127,6 +127,16 @@ impl Run {
         self.scene.drag(panel, x, y)
     }
 
+    /// Parameters the current choices make irrelevant, with why.
+    pub fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        self.scene.inactive()
+    }
+
+    /// Why stepping shows nothing in this view, if it does not.
+    pub fn still(&self) -> Option<&'static str> {
+        self.scene.still()
+    }
+
     /// "diverged at step k: reason", or None while the run is fine.
     pub fn divergence_message(&self) -> Option<String> {
         match &self.status {
@@ -173,7 +183,7 @@ fn number(x: f64) -> Json {
 }
 
 impl Report {
-    /// The contract's JSON object (DESIGN.md, "Contracts").
+    /// The contract's JSON object (README.md, "Command line").
     pub fn to_json(&self) -> Json {
         let params: Map<String, Json> = self
             .params
@@ -183,7 +193,22 @@ impl Report {
         let observables: Map<String, Json> = self
             .observables
             .iter()
-            .map(|o| (o.name.clone(), number(o.value)))
+            .map(|o| (o.name.clone(), o.reading.json()))
+            .collect();
+        let missing: Map<String, Json> = self
+            .observables
+            .iter()
+            .filter_map(|o| Some((o.name.clone(), json!(o.reading.missing()?))))
+            .collect();
+        let units: Map<String, Json> = self
+            .observables
+            .iter()
+            .filter_map(|o| match o.reading {
+                Reading::Number { unit, .. } if !unit.is_empty() => {
+                    Some((o.name.clone(), json!(unit)))
+                }
+                _ => None,
+            })
             .collect();
         let series: Map<String, Json> = self
             .series
@@ -212,17 +237,25 @@ impl Report {
             "diverged_at": at,
             "reason": reason,
             "observables": observables,
+            "missing": missing,
+            "units": units,
             "series": series,
             "notes": self.notes,
         })
     }
 
-    /// CSV: the observables as a name,value table, then each series under a
-    /// `# series NAME` line, blocks separated by blank lines.
+    /// CSV: the observables as a name,value,unit,missing table (a yes/no
+    /// as yes or no, a missing value empty with its reason), then each
+    /// series under a `# series NAME` line, blocks separated by blank lines.
     pub fn to_csv(&self) -> String {
-        let mut out = String::from("# observables\nname,value\n");
+        let mut out = String::from("# observables\nname,value,unit,missing\n");
         for o in &self.observables {
-            out.push_str(&format!("{},{}\n", o.name, o.value));
+            let (value, unit, why) = match &o.reading {
+                Reading::Number { value, unit } => (value.to_string(), *unit, ""),
+                Reading::Flag(_) => (o.reading.text(), "", ""),
+                Reading::Missing(why) => (String::new(), "", why.as_str()),
+            };
+            out.push_str(&format!("{},{value},{unit},{}\n", o.name, csv_text(why)));
         }
         for s in &self.series {
             out.push_str(&series_csv(s));
@@ -240,6 +273,15 @@ pub fn series_csv(s: &Series) -> String {
         out.push('\n');
     }
     out
+}
+
+/// Text as one CSV cell (quoted if it holds a comma or a quote).
+fn csv_text(s: &str) -> String {
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 fn to_json_value(v: &super::Value) -> Json {

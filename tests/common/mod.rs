@@ -138,9 +138,14 @@ pub fn digest() -> String {
             }
             let mut run = Run::new(spec, p);
             run.advance(*steps);
-            // A clock that never moves: the sweeps run in one slice, and
-            // nothing that depends on wall time enters the digest.
-            run.finish_work(&|| 0.0);
+            // A clock that advances 1 ms per reading: the sweeps run in one
+            // slice, and timings are counts of readings, the same on every
+            // target, so nothing that depends on wall time enters the digest.
+            let ticks = std::cell::Cell::new(0.0);
+            run.finish_work(&|| {
+                ticks.set(ticks.get() + 1.0);
+                ticks.get()
+            });
             let cells: Vec<f64> = run
                 .series()
                 .iter()
@@ -163,7 +168,12 @@ pub fn digest() -> String {
 
 /// An observable as the number the digest hashes.
 fn reading_number(o: &particle_lab::scenes::Observable) -> f64 {
-    o.value
+    use particle_lab::scenes::Reading;
+    match o.reading {
+        Reading::Number { value, .. } => value,
+        Reading::Flag(yes) => yes as u8 as f64,
+        Reading::Missing(_) => f64::NAN,
+    }
 }
 
 /// Little-endian bits of each value, every NaN as the one quiet NaN.

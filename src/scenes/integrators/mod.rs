@@ -90,6 +90,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "integrators",
     title: "Time integrators",
     lesson: "Order, energy drift, reversibility, phase-space area, storage and cost against error of every scheme in the notes.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.2-4, 6.1, 7.1-7.2",
     params: &PARAMS,
     thumbnail: (600, 0),
@@ -273,25 +275,25 @@ impl Scene for Integrators {
 
     fn observables(&self) -> Vec<Observable> {
         let t = self.steps as f64 * self.dt;
-        let mut out = vec![Observable::new("t", "time t", t)];
+        let mut out = vec![Observable::legacy("t", "time t", t)];
         let exact = self.problem.exact(t);
         for (i, tr) in self.tracks.iter().enumerate() {
             let (n, l) = (tr.info.name, tr.info.label);
             let (_, x, v) = tr.integrator.state();
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("energy_error_{n}"),
                 format!("{l}: |ΔE|/|E0|"),
                 self.energy_error(t, x, v),
             ));
             if let Some((xe, ve)) = &exact {
-                out.push(Observable::new(
+                out.push(Observable::legacy(
                     format!("error_{n}"),
                     format!("{l}: error against the exact solution"),
                     distance(x, v, xe, ve),
                 ));
             }
             if let Some(a) = &tr.area {
-                out.push(Observable::new(
+                out.push(Observable::legacy(
                     format!("area_ratio_{n}"),
                     format!("{l}: phase-space area ratio"),
                     a.ratio(),
@@ -302,30 +304,30 @@ impl Scene for Integrators {
             } else {
                 f64::NAN
             };
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("forces_per_step_{n}"),
                 format!("{l}: force evaluations per step"),
                 per_step,
             ));
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("order_{n}"),
                 format!("{l}: declared order"),
                 tr.info.order as f64,
             ));
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("storage_{n}"),
                 format!("{l}: storage, words per dof"),
                 tr.info.storage,
             ));
             for (name, label, value) in self.sweeps.observables(i) {
-                out.push(Observable::new(
+                out.push(Observable::legacy(
                     format!("{name}_{n}"),
                     format!("{l}: {label}"),
                     value,
                 ));
             }
         }
-        out.push(Observable::new(
+        out.push(Observable::legacy(
             "sweep_progress",
             "sweep progress",
             self.sweeps.progress(),

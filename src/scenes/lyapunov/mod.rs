@@ -100,6 +100,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "lyapunov",
     title: "Lyapunov instability",
     lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^(2λt), so every trajectory is predictable only up to a horizon.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),
@@ -301,55 +303,55 @@ impl Scene for Lyapunov {
         let e0 = self.energies.first().copied().unwrap_or([f64::NAN; 5]);
         let reversal = self.reversal.as_ref();
         let mut out = vec![
-            Observable::new("t", "time since the twins split", tw.steps as f64 * tw.dt),
-            Observable::new(
+            Observable::legacy("t", "time since the twins split", tw.steps as f64 * tw.dt),
+            Observable::legacy(
                 "separation",
                 "separation D = Σ|r_i - r'_i|²",
                 tw.separation(),
             ),
-            Observable::new("lambda", "Lyapunov exponent λ (fit)", lambda),
-            Observable::new("fit_from", "fit window from", from),
-            Observable::new("fit_to", "fit window to", to),
-            Observable::new(
+            Observable::legacy("lambda", "Lyapunov exponent λ (fit)", lambda),
+            Observable::legacy("fit_from", "fit window from", from),
+            Observable::legacy("fit_to", "fit window to", to),
+            Observable::legacy(
                 "horizon",
                 "horizon ln(δmax/eps)/λ",
                 exponent::horizon(lambda, self.delta_max, self.eps),
             ),
-            Observable::new(
+            Observable::legacy(
                 "horizon_measured",
                 "time √D reached δmax",
                 exponent::measured_horizon(&tw.history, self.delta_max).unwrap_or(f64::NAN),
             ),
-            Observable::new(
+            Observable::legacy(
                 "eps_for_t_max",
                 "eps ~ δmax e^(-λ t_max)",
                 exponent::tolerable_perturbation(lambda, self.delta_max, self.t_max),
             ),
-            Observable::new(
+            Observable::legacy(
                 "identical",
                 "twins equal bit for bit (1 = yes)",
                 if tw.identical() { 1.0 } else { 0.0 },
             ),
-            Observable::new("temperature", "temperature (reference)", e[3]),
-            Observable::new("temperature_twin", "temperature (twin)", e[4]),
-            Observable::new("energy", "energy per atom (reference)", e[1]),
-            Observable::new("energy_twin", "energy per atom (twin)", e[2]),
-            Observable::new("energy_drift", "energy per atom since t = 0", e[1] - e0[1]),
-            Observable::new(
+            Observable::legacy("temperature", "temperature (reference)", e[3]),
+            Observable::legacy("temperature_twin", "temperature (twin)", e[4]),
+            Observable::legacy("energy", "energy per atom (reference)", e[1]),
+            Observable::legacy("energy_twin", "energy per atom (twin)", e[2]),
+            Observable::legacy("energy_drift", "energy per atom since t = 0", e[1] - e0[1]),
+            Observable::legacy(
                 "force_evaluations",
                 "force evaluations (both copies)",
                 (tw.reference.evaluations() + tw.twin.evaluations()) as f64,
             ),
         ];
         if let Some(r) = reversal {
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 "reversal_done",
                 "reversal runs finished",
                 r.results.len() as f64,
             ));
             if let Some(&(t, d)) = r.results.last() {
-                out.push(Observable::new("reversal_t", "longest reversal T", t));
-                out.push(Observable::new("reversal_d", "D after T and back", d));
+                out.push(Observable::legacy("reversal_t", "longest reversal T", t));
+                out.push(Observable::legacy("reversal_d", "D after T and back", d));
             }
         }
         out

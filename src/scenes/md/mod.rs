@@ -48,6 +48,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "md",
     title: "Lennard-Jones MD",
     lesson: "An NVE run of a Lennard-Jones solid or liquid: cutoffs, energy conservation and LAMMPS-style thermodynamics.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.6.2, 7",
     params: &PARAMS,
     thumbnail: (20, 0),
@@ -145,13 +147,13 @@ impl Scene for Md {
     fn observables(&self) -> Vec<Observable> {
         let t = self.now();
         vec![
-            Observable::new("atoms", "atoms N", self.system.atoms() as f64),
-            Observable::new("temperature", "temperature", t.temperature),
-            Observable::new("e_pair", "potential energy per atom", t.potential_per_atom),
-            Observable::new("ke", "kinetic energy per atom", t.kinetic_per_atom),
-            Observable::new("etotal", "total energy per atom", t.total_per_atom),
-            Observable::new("pressure", "pressure", t.pressure),
-            Observable::new(
+            Observable::legacy("atoms", "atoms N", self.system.atoms() as f64),
+            Observable::legacy("temperature", "temperature", t.temperature),
+            Observable::legacy("e_pair", "potential energy per atom", t.potential_per_atom),
+            Observable::legacy("ke", "kinetic energy per atom", t.kinetic_per_atom),
+            Observable::legacy("etotal", "total energy per atom", t.total_per_atom),
+            Observable::legacy("pressure", "pressure", t.pressure),
+            Observable::legacy(
                 "drift",
                 "total energy per atom since step 0",
                 t.total_per_atom - self.history[0].1.total_per_atom,

@@ -36,6 +36,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "mollifiers",
     title: "Mollifiers",
     lesson: "Point and smoothed particle approximations, moment conditions, and the overlap condition h/eps < 1.",
+    try_this: "",
+    units: "",
     notes: "ch.2 sec.2.1-2.3",
     params: &PARAMS,
     thumbnail: (0, 0),
@@ -152,30 +154,30 @@ impl Scene for Mollifiers {
 
     fn observables(&self) -> Vec<Observable> {
         let mut out = vec![
-            Observable::new(
+            Observable::legacy(
                 "h_over_eps",
                 "h / eps (overlap needs < 1)",
                 self.h / self.smoothing.eps,
             ),
-            Observable::new(
+            Observable::legacy(
                 "order",
                 "mollifier order r",
                 self.smoothing.mollifier.order() as f64,
             ),
-            Observable::new(
+            Observable::legacy(
                 "l2_error",
                 "L2 error of the smoothed approximation",
                 figure::current_error(self),
             ),
         ];
         if self.next >= Self::total_jobs() {
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 "fitted_order",
                 "fitted slope in eps at h/eps = 0.25",
                 self.fitted_order(),
             ));
         }
-        out.push(Observable::new(
+        out.push(Observable::legacy(
             "sweep_progress",
             "error sweep progress",
             self.next as f64 / Self::total_jobs() as f64,

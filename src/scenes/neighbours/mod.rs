@@ -56,6 +56,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "neighbours",
     title: "Neighbour search",
     lesson: "All pairs against the chaining mesh and linked lists (HOC/LL): pair tests counted and timed as N grows.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.6.2",
     params: &PARAMS,
     thumbnail: (20, 0),
@@ -162,12 +164,12 @@ impl Scene for Neighbours {
         let t = thermo_of(2, self.system.volume(), v, last.energy, last.virial);
         let n = self.system.atoms() as f64;
         let mut out = vec![
-            Observable::new(
+            Observable::legacy(
                 "pair_tests",
                 "pair tests in the last force evaluation",
                 last.pair_tests as f64,
             ),
-            Observable::new(
+            Observable::legacy(
                 "all_pairs_formula",
                 "all pairs: N(N-1)/2",
                 n * (n - 1.0) / 2.0,
@@ -175,19 +177,19 @@ impl Scene for Neighbours {
         ];
         if let Some(c) = self.cells() {
             let m2 = (c.m[0] * c.m[1]) as f64;
-            out.push(Observable::new("cells", "chaining-mesh cells M1 M2", m2));
-            out.push(Observable::new(
+            out.push(Observable::legacy("cells", "chaining-mesh cells M1 M2", m2));
+            out.push(Observable::legacy(
                 "mesh_formula",
                 "chaining mesh with Newton's 3rd law: 4.5 N^2 / (M1 M2) (2-D form of 13.5 N^2/M^3)",
                 4.5 * n * n / m2,
             ));
         }
         out.extend([
-            Observable::new("temperature", "temperature", t.temperature),
-            Observable::new("energy_per_atom", "total energy per atom", t.total_per_atom),
-            Observable::new("pressure", "pressure", t.pressure),
-            Observable::new("atoms", "atoms N", n),
-            Observable::new("cost_progress", "cost sweep progress", self.cost.progress()),
+            Observable::legacy("temperature", "temperature", t.temperature),
+            Observable::legacy("energy_per_atom", "total energy per atom", t.total_per_atom),
+            Observable::legacy("pressure", "pressure", t.pressure),
+            Observable::legacy("atoms", "atoms N", n),
+            Observable::legacy("cost_progress", "cost sweep progress", self.cost.progress()),
         ]);
         out
     }

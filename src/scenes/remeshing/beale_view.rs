@@ -129,28 +129,28 @@ impl BealeView {
 
     pub fn observables(&self) -> Vec<Observable> {
         vec![
-            Observable::new("eps", "mollifier radius eps", self.eps),
-            Observable::new(
+            Observable::legacy("eps", "mollifier radius eps", self.eps),
+            Observable::legacy(
                 "beale_iterations",
                 "Beale iterations",
                 self.beale.iterations as f64,
             ),
-            Observable::new(
+            Observable::legacy(
                 "beale_residual",
                 "Beale residual max|u~ - u|",
                 self.beale.residual,
             ),
-            Observable::new(
+            Observable::legacy(
                 "beale_mass_change",
                 "Beale: change of Σ Γ (relative)",
                 self.mass_change(&self.beale.strengths),
             ),
-            Observable::new(
+            Observable::legacy(
                 "remesh_mass_change",
                 "remeshing: change of Σ Γ (relative)",
                 self.mass_change(&self.remeshed),
             ),
-            Observable::new(
+            Observable::legacy(
                 "remesh_field_error",
                 "remeshing: max|u~_new - u~_old|",
                 self.field_error(&self.remesh_field),

@@ -57,6 +57,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "remeshing",
     title: "Remeshing",
     lesson: "NGP, linear, quadratic and M4'/M6' kernels, their moments, and remeshing a distorted particle set.",
+    try_this: "",
+    units: "",
     notes: "ch.2 sec.2.3",
     params: &PARAMS,
     thumbnail: (40, 0),
@@ -240,26 +242,26 @@ impl Scene for Remeshing {
         }
         let (t, e, d) = *self.history.last().expect("recorded at t = 0");
         vec![
-            Observable::new("t", "time t", t),
-            Observable::new("l2_error", "L2 error of the mesh field", e),
-            Observable::new(
+            Observable::legacy("t", "time t", t),
+            Observable::legacy("l2_error", "L2 error of the mesh field", e),
+            Observable::legacy(
                 "mass_change",
                 "remeshing's change of the mass (relative)",
                 d[0],
             ),
-            Observable::new(
+            Observable::legacy(
                 "x_moment_change",
                 "remeshing's change of Σ Γ x (/ mass)",
                 d[1],
             ),
-            Observable::new(
+            Observable::legacy(
                 "second_moment_change",
                 "remeshing's change of Σ Γ |x|² (relative)",
                 d[3],
             ),
-            Observable::new("particles", "particles", self.particles.len() as f64),
-            Observable::new("remeshes", "remeshings so far", self.remeshes as f64),
-            Observable::new(
+            Observable::legacy("particles", "particles", self.particles.len() as f64),
+            Observable::legacy("remeshes", "remeshings so far", self.remeshes as f64),
+            Observable::legacy(
                 "kernel_moments",
                 "moments the kernel conserves",
                 self.kernel.moments() as f64,

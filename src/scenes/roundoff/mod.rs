@@ -53,6 +53,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "roundoff",
     title: "Round-off",
     lesson: "Digits lost in x + u dt, the U-curve where truncation meets round-off, Kahan's remedy, and Verlet's position form.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.4.2-4.3",
     params: &PARAMS,
     thumbnail: (0, 2),
@@ -163,24 +165,24 @@ impl Scene for Roundoff {
             .map_or(self.precision.round(X0), |u| u.after);
         let exact = self.flight.exact(self.steps);
         let mut out = vec![
-            Observable::new(
+            Observable::legacy(
                 "unit_roundoff",
                 "unit round-off u",
                 self.precision.unit_roundoff(),
             ),
-            Observable::new(
+            Observable::legacy(
                 "digits_survive",
                 "digits of u dt that survive in x + u dt",
                 survive as f64,
             ),
-            Observable::new("x", "x_n (Example 1.3)", x),
-            Observable::new("x_error", "|x_n - (x_0 + n u dt)|", (x - exact).abs()),
+            Observable::legacy("x", "x_n (Example 1.3)", x),
+            Observable::legacy("x_error", "|x_n - (x_0 + n u dt)|", (x - exact).abs()),
         ];
         out.extend(
             self.sweep
                 .observables()
                 .into_iter()
-                .map(|(n, l, v)| Observable::new(n, l, v)),
+                .map(|(n, l, v)| Observable::legacy(n, l, v)),
         );
         out
     }

@@ -50,6 +50,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "stability",
     title: "Stability regions",
     lesson: "Where z = alpha dt must lie for a scheme not to blow up, and why leapfrog needs Omega dt <= 2.",
+    try_this: "",
+    units: "",
     notes: "ch.1 sec.5",
     params: &PARAMS,
     thumbnail: (0, 0),
@@ -139,28 +141,28 @@ impl Scene for Stability {
     fn observables(&self) -> Vec<Observable> {
         let z = self.z();
         let mut out = vec![
-            Observable::new("z_re", "Re z", z.re),
-            Observable::new("z_im", "Im z", z.im),
+            Observable::legacy("z_re", "Re z", z.re),
+            Observable::legacy("z_im", "Im z", z.im),
         ];
         for t in &self.tracks {
             let (n, l) = (t.scheme.name(), t.scheme.label());
             let g = geometry::of(t.scheme);
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("amplification_{n}"),
                 format!("{l}: |R(z)| (max |zeta|)"),
                 max_root_modulus(&t.cp, z),
             ));
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("stable_{n}"),
                 format!("{l}: stable (1) or not (0)"),
                 is_stable(&t.cp, z) as u8 as f64,
             ));
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("real_intercept_{n}"),
                 format!("{l}: real-axis intercept"),
                 g.real_intercept.unwrap_or(f64::NEG_INFINITY),
             ));
-            out.push(Observable::new(
+            out.push(Observable::legacy(
                 format!("imag_extent_{n}"),
                 format!("{l}: imaginary-axis extent"),
                 g.imag_extent.unwrap_or(f64::INFINITY),
@@ -168,20 +170,20 @@ impl Scene for Stability {
         }
         let [l1, l2] = eigenvalues(leapfrog_amplification_matrix(self.omega_dt, 1.0));
         out.extend([
-            Observable::new(
+            Observable::legacy(
                 "spectral_radius",
                 "Verlet spectral radius max |lambda|",
                 spectral_radius(self.omega_dt),
             ),
-            Observable::new(
+            Observable::legacy(
                 "frequency_ratio",
                 "numerical frequency w / Omega",
                 frequency_ratio(self.omega_dt).unwrap_or(f64::NAN),
             ),
-            Observable::new("lambda1_re", "lambda1 re", l1.re),
-            Observable::new("lambda1_im", "lambda1 im", l1.im),
-            Observable::new("lambda2_re", "lambda2 re", l2.re),
-            Observable::new("lambda2_im", "lambda2 im", l2.im),
+            Observable::legacy("lambda1_re", "lambda1 re", l1.re),
+            Observable::legacy("lambda1_im", "lambda1 im", l1.im),
+            Observable::legacy("lambda2_re", "lambda2 re", l2.re),
+            Observable::legacy("lambda2_im", "lambda2 im", l2.im),
         ]);
         out
     }

@@ -38,13 +38,11 @@ impl Host {
             return;
         }
         self.last_post = now;
-        let number =
-            |x: f64| serde_json::Number::from_f64(x).map_or(serde_json::Value::Null, Into::into);
         let observables: serde_json::Map<String, serde_json::Value> = self
             .run
             .observables()
             .into_iter()
-            .map(|o| (o.name, number(o.value)))
+            .map(|o| (o.name, o.reading.json()))
             .collect();
         let params: serde_json::Map<String, serde_json::Value> = self
             .run

@@ -18,7 +18,7 @@ impl Host {
             self.run
                 .observables()
                 .into_iter()
-                .map(|o| (o.name, o.label, format_readout(o.value))),
+                .map(|o| (o.name, o.label, o.reading.text())),
         );
         let mut shown = self.readout_cells.borrow_mut();
         let same_rows = shown.len() == values.len()
@@ -46,24 +46,5 @@ impl Host {
                 *last = text;
             }
         }
-    }
-}
-
-fn format_readout(x: f64) -> String {
-    if x.is_nan() {
-        "undefined".into()
-    } else if x.is_infinite() {
-        if x > 0.0 {
-            "unbounded".into()
-        } else {
-            "-unbounded".into()
-        }
-    } else if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
-        format!("{x:.6e}")
-    } else {
-        format!("{:.6}", x)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
     }
 }

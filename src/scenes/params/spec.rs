@@ -1,12 +1,7 @@
-//! Parameter specs and values: the one place where a raw string from a URL,
-//! a `--set` flag or a text box becomes a parameter value. Out-of-range
-//! numbers are clamped with a note; anything that cannot be parsed is an
-//! error naming the parameter and what it accepts. The browser and the CLI
-//! differ only in what they do with an error (ignore it with a notice, or
-//! exit 2).
+//! A parameter's declaration and the parsing of one raw value against it.
 
+use crate::choice::Switch;
 use serde::Serialize;
-use std::collections::BTreeMap;
 use std::fmt;
 
 /// How a numeric slider maps to its value.
@@ -50,6 +45,9 @@ pub struct ParamSpec {
     /// A view or analysis setting (a fit window, a camera angle): the
     /// running scene takes it without starting over.
     pub live: bool,
+    /// Old option names still accepted, each with the name it now has:
+    /// an old URL keeps working and a note says what it became.
+    pub aliases: &'static [(&'static str, &'static str)],
 }
 
 /// A parameter value.
@@ -112,6 +110,7 @@ impl ParamSpec {
             help: "",
             kind,
             live: false,
+            aliases: &[],
         }
     }
 
@@ -169,6 +168,17 @@ impl ParamSpec {
         options: &'static [(&'static str, &'static str)],
     ) -> Self {
         Self::base(name, label, default, Kind::Set { options })
+    }
+
+    /// An off/on choice, read with `Params::flag`.
+    pub const fn switch(name: &'static str, label: &'static str, default: Switch) -> Self {
+        Self::choice(name, label, default.name(), &Switch::OPTIONS)
+    }
+
+    /// Old option names and what they are called now (choices and sets).
+    pub const fn aliases(mut self, aliases: &'static [(&'static str, &'static str)]) -> Self {
+        self.aliases = aliases;
+        self
     }
 
     /// A logarithmic slider (numbers only).
@@ -243,27 +253,47 @@ impl ParamSpec {
                 Ok((Value::Number(clamped), note))
             }
             Kind::Choice { options } => {
-                if options.iter().any(|(n, _)| *n == raw) {
-                    Ok((Value::Choice(raw.to_string()), None))
-                } else {
-                    Err(refuse(format!("'{raw}' is not an option")))
-                }
+                let (name, note) = self
+                    .option(options, raw)
+                    .ok_or_else(|| refuse(format!("'{raw}' is not an option")))?;
+                Ok((Value::Choice(name.to_string()), note))
             }
             Kind::Set { options } => {
-                let mut chosen = Vec::new();
+                let mut chosen: Vec<String> = Vec::new();
+                let mut notes = Vec::new();
                 for part in raw.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-                    if !options.iter().any(|(n, _)| *n == part) {
-                        return Err(refuse(format!("'{part}' is not an option")));
-                    }
-                    if !chosen.iter().any(|c| c == part) {
-                        chosen.push(part.to_string());
+                    let (name, note) = self
+                        .option(options, part)
+                        .ok_or_else(|| refuse(format!("'{part}' is not an option")))?;
+                    notes.extend(note);
+                    if !chosen.iter().any(|c| c == name) {
+                        chosen.push(name.to_string());
                     }
                 }
                 // Keep the declaration order, so equal sets print equally.
                 chosen.sort_by_key(|c| options.iter().position(|(n, _)| n == c));
-                Ok((Value::Set(chosen), None))
+                let note = (!notes.is_empty()).then(|| notes.join("; "));
+                Ok((Value::Set(chosen), note))
             }
         }
+    }
+
+    /// The option `raw` names: itself, or what an old name (an alias) is
+    /// now called, with a note saying so.
+    fn option(
+        &self,
+        options: &[(&'static str, &'static str)],
+        raw: &str,
+    ) -> Option<(&'static str, Option<String>)> {
+        if let Some((n, _)) = options.iter().find(|(n, _)| *n == raw) {
+            return Some((n, None));
+        }
+        let (old, new) = self.aliases.iter().find(|(old, _)| *old == raw)?;
+        let note = format!(
+            "{} '{old}' is now called '{new}' in this scene; using {new}",
+            self.name
+        );
+        Some((new, Some(note)))
     }
 
     pub fn default_value(&self) -> Value {
@@ -279,164 +309,4 @@ fn names(options: &[(&str, &str)]) -> String {
         .map(|(n, _)| *n)
         .collect::<Vec<_>>()
         .join(", ")
-}
-
-/// A full set of values for a scene's parameters, in declaration order.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Params {
-    specs: &'static [ParamSpec],
-    values: Vec<Value>,
-}
-
-/// The outcome of reading raw name=value pairs against the specs.
-#[derive(Clone, Debug, Default)]
-pub struct Parsed {
-    /// Values that were clamped, in words.
-    pub notes: Vec<String>,
-    /// Unknown names and values that did not parse; those were left as they were.
-    pub errors: Vec<ParamError>,
-}
-
-impl Params {
-    pub fn defaults(specs: &'static [ParamSpec]) -> Self {
-        Params {
-            specs,
-            values: specs.iter().map(ParamSpec::default_value).collect(),
-        }
-    }
-
-    pub fn specs(&self) -> &'static [ParamSpec] {
-        self.specs
-    }
-
-    fn index(&self, name: &str) -> Option<usize> {
-        self.specs.iter().position(|s| s.name == name)
-    }
-
-    pub fn get(&self, name: &str) -> Option<&Value> {
-        self.index(name).map(|i| &self.values[i])
-    }
-
-    /// A numeric parameter. Panics on a name the scene did not declare: that
-    /// is a bug in the scene, not bad input.
-    pub fn number(&self, name: &str) -> f64 {
-        match self.get(name) {
-            Some(Value::Number(x)) => *x,
-            other => panic!("parameter {name} is not a declared number: {other:?}"),
-        }
-    }
-
-    pub fn choice(&self, name: &str) -> &str {
-        match self.get(name) {
-            Some(Value::Choice(s)) => s,
-            other => panic!("parameter {name} is not a declared choice: {other:?}"),
-        }
-    }
-
-    pub fn set(&self, name: &str) -> &[String] {
-        match self.get(name) {
-            Some(Value::Set(v)) => v,
-            other => panic!("parameter {name} is not a declared set: {other:?}"),
-        }
-    }
-
-    /// Sets a number the scene corrected (beyond what its range clamps: a
-    /// cutoff the box cannot hold). Panics on an undeclared name.
-    pub fn correct(&mut self, name: &str, x: f64) {
-        match self.index(name).map(|i| &mut self.values[i]) {
-            Some(Value::Number(v)) => *v = x,
-            other => panic!("parameter {name} is not a declared number: {other:?}"),
-        }
-    }
-
-    /// Sets one parameter from raw text: `Ok(Some(note))` if it was clamped.
-    pub fn set_raw(&mut self, name: &str, raw: &str) -> Result<Option<String>, ParamError> {
-        let Some(i) = self.index(name) else {
-            let known: Vec<&str> = self.specs.iter().map(|s| s.name).collect();
-            return Err(ParamError {
-                name: name.to_string(),
-                message: format!("unknown parameter '{name}'; known: {}", known.join(", ")),
-            });
-        };
-        let (value, note) = self.specs[i].parse(raw)?;
-        self.values[i] = value;
-        Ok(note)
-    }
-
-    /// Applies raw pairs in order; bad ones are reported and skipped.
-    pub fn apply<'a>(&mut self, pairs: impl IntoIterator<Item = (&'a str, &'a str)>) -> Parsed {
-        let mut parsed = Parsed::default();
-        for (name, raw) in pairs {
-            match self.set_raw(name, raw) {
-                Ok(Some(note)) => parsed.notes.push(note),
-                Ok(None) => {}
-                Err(e) => parsed.errors.push(e),
-            }
-        }
-        parsed
-    }
-
-    /// (name, value) in declaration order.
-    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &Value)> {
-        self.specs.iter().map(|s| s.name).zip(&self.values)
-    }
-
-    /// The values as a JSON-ready map.
-    pub fn to_map(&self) -> BTreeMap<&'static str, Value> {
-        self.iter().map(|(n, v)| (n, v.clone())).collect()
-    }
-
-    /// The pairs that differ from the defaults, as raw text (for URLs).
-    pub fn changed_pairs(&self) -> Vec<(&'static str, String)> {
-        self.specs
-            .iter()
-            .zip(&self.values)
-            .filter(|(s, v)| s.default_value() != **v)
-            .map(|(s, v)| (s.name, v.to_string()))
-            .collect()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    static SPECS: [ParamSpec; 3] = [
-        ParamSpec::number("dt", "time step", "0.1", 1e-3, 10.0).log(),
-        ParamSpec::choice("mode", "mode", "a", &[("a", "A"), ("b", "B")]),
-        ParamSpec::set("pick", "pick", "x", &[("x", "X"), ("y", "Y"), ("z", "Z")]),
-    ];
-
-    #[test]
-    fn out_of_range_is_clamped_with_a_note_naming_the_range() {
-        let mut p = Params::defaults(&SPECS);
-        let note = p.set_raw("dt", "1e9").unwrap().expect("a clamp note");
-        assert_eq!(p.number("dt"), 10.0);
-        assert!(
-            note.contains("dt") && note.contains("[0.001, 10]"),
-            "{note}"
-        );
-    }
-
-    #[test]
-    fn unparsable_and_unknown_are_errors_and_change_nothing() {
-        let mut p = Params::defaults(&SPECS);
-        let parsed = p.apply([("dt", "abc"), ("nope", "1"), ("mode", "c"), ("dt", "inf")]);
-        assert_eq!(parsed.errors.len(), 4);
-        assert!(parsed.errors[0].message.contains("'abc' is not a number"));
-        assert!(parsed.errors[1]
-            .message
-            .contains("unknown parameter 'nope'"));
-        assert!(parsed.errors[2].message.contains("one of a, b"));
-        assert_eq!(p, Params::defaults(&SPECS));
-    }
-
-    #[test]
-    fn sets_keep_declaration_order_and_round_trip() {
-        let mut p = Params::defaults(&SPECS);
-        p.set_raw("pick", "z, x,z").unwrap();
-        assert_eq!(p.set("pick"), ["x", "z"]);
-        assert_eq!(p.changed_pairs(), vec![("pick", "x,z".to_string())]);
-        assert!(p.set_raw("pick", "x,w").is_err());
-    }
 }
