@@ -4,6 +4,7 @@
 
 pub mod bench;
 pub mod choice;
+pub mod experiments;
 pub mod integrators;
 pub mod kernels;
 pub mod lyapunov;

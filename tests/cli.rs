@@ -642,3 +642,49 @@ fn a_cutoff_beyond_half_the_box_is_clamped_noted_and_shown() {
         asked["observables"]["e_pair"]
     );
 }
+
+/// Issue 19: on Kepler at t_final = 20 the first-order schemes' errors
+/// reach the asymptotic range only at dt ~ 1e-4: the sweep goes on halving
+/// dt for them, and every scheme gets an order, or the reason it has none.
+#[test]
+fn the_convergence_sweep_adapts_its_dt_range_to_the_scheme_or_says_why_not() {
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "view=convergence",
+        "--set",
+        "scheme=euler,implicit_euler,rk4",
+    ]);
+    let o = &v["observables"];
+    // Measured: 1.05, 0.93, 4.08.
+    for (name, order) in [("euler", 1.0), ("implicit_euler", 1.0), ("rk4", 4.0)] {
+        let fitted = o[format!("fitted_order_{name}")].as_f64().unwrap();
+        assert!((fitted - order).abs() < 0.1, "{name}: fitted {fitted}");
+    }
+    let rows = v["series"]["convergence"]["rows"].as_array().unwrap();
+    assert!(
+        rows.len() > 10,
+        "the grid went past 10 points: {}",
+        rows.len()
+    );
+    // The two-step leapfrog is unstable on the damped stiff pair at every dt.
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "view=convergence",
+        "--set",
+        "problem=stiff",
+        "--set",
+        "scheme=two_step_leapfrog",
+    ]);
+    assert!(v["observables"]["fitted_order_two_step_leapfrog"].is_null());
+    let why = v["missing"]["fitted_order_two_step_leapfrog"]
+        .as_str()
+        .unwrap();
+    assert!(
+        why.starts_with("no fit: ") && why.contains("failed"),
+        "{why}"
+    );
+}

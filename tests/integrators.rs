@@ -1,18 +1,18 @@
 //! The integrator library against its declarations and the notes' claims
 //! (REFERENCE.md "Global orders to measure"; notes ch.1 sec.3-7).
 
-use particle_lab::integrators::experiments::*;
-use particle_lab::integrators::{build, infos, Counted, Evals, Integrator, Problem, StepError};
+use particle_lab::experiments::*;
+use particle_lab::integrators::{Counted, Evals, Integrator, Problem, Scheme, StepError};
 use particle_lab::numerics::fit::{line, log_log_slope};
 use particle_lab::problems::*;
 
 fn scheme(name: &str) -> Box<dyn Integrator> {
-    build(name, 4).expect("a known scheme")
+    Scheme::from_name(name).expect("a known scheme").build(4)
 }
 
 /// Measured global order: error at t_final for steps = base * 2^k, k < 6.
 fn measured_order(p: &dyn TestProblem, name: &str, t_final: f64, base: u64) -> f64 {
-    let r = reference(p, t_final, REFERENCE_STEPS);
+    let r = reference(p, t_final, REFERENCE_STEPS).unwrap();
     let pts: Vec<(f64, f64)> = (0..6)
         .map(|k| {
             let steps = base << k;
@@ -39,7 +39,7 @@ fn every_scheme_reaches_its_declared_order_on_the_oscillator_and_kepler() {
     let osc = Oscillator { omega: 1.0 };
     let kepler = Kepler { eccentricity: 0.5 };
     let mut report = Vec::new();
-    for info in infos::ALL {
+    for info in Scheme::ALL.map(Scheme::info) {
         let a = measured_order(&osc, info.name, 10.0, base_steps(info.order, false));
         let b = measured_order(
             &kepler,
@@ -69,7 +69,7 @@ fn verlet_positions_are_fourth_order_locally_and_second_order_globally() {
     let local: Vec<(f64, f64)> = (0..6)
         .map(|k| {
             let dt = 0.02 / (1 << k) as f64;
-            (dt, stormer_position_local_error(&kepler, dt))
+            (dt, stormer_position_local_error(&kepler, dt).unwrap())
         })
         .collect();
     let slope = log_log_slope(&local);
@@ -130,7 +130,11 @@ fn symplectic_schemes_keep_energy_bounded_over_a_million_steps_and_others_drift(
     let kepler = Kepler { eccentricity: 0.5 };
     let cases: [(&dyn TestProblem, f64); 2] = [(&osc, 0.05), (&kepler, 0.01)];
     for (p, dt) in cases {
-        for info in infos::ALL.iter().filter(|i| i.symplectic) {
+        for info in Scheme::ALL
+            .map(Scheme::info)
+            .iter()
+            .filter(|i| i.symplectic)
+        {
             let e = energy_run(p, info.name, dt, 1_000_000);
             let (secular, max) = fitted_drift(&e);
             assert!(
@@ -188,8 +192,9 @@ fn a_velocity_dependent_force_breaks_leapfrog_reversibility() {
         gamma: 0.1,
     };
     let osc = Oscillator { omega: 1.0 };
-    let free = reversibility(&osc, scheme("leapfrog").as_mut(), 0.05, 1000).unwrap();
-    let with_damping = reversibility(&damped, scheme("leapfrog").as_mut(), 0.05, 1000).unwrap();
+    let free = reversibility(&osc, scheme("staggered_leapfrog").as_mut(), 0.05, 1000).unwrap();
+    let with_damping =
+        reversibility(&damped, scheme("staggered_leapfrog").as_mut(), 0.05, 1000).unwrap();
     assert!(
         free < 1e-12 && with_damping > 1e-3,
         "free {free:.2e}, damped {with_damping:.2e}"
@@ -207,7 +212,7 @@ fn symplectic_schemes_preserve_phase_space_area_and_euler_does_not() {
         }
         l.ratio()
     };
-    for name in ["velocity_verlet", "position_verlet", "leapfrog"] {
+    for name in ["velocity_verlet", "position_verlet", "staggered_leapfrog"] {
         let r = ratio(name);
         assert!((r - 1.0).abs() < 1e-4, "{name}: area ratio {r}");
     }
@@ -263,7 +268,7 @@ fn newton_reports_non_convergence_instead_of_a_wrong_state() {
 fn counted_force_evaluations_match_each_declaration() {
     let kepler = Kepler { eccentricity: 0.5 };
     let stiff = StiffPair { stiffness: 100.0 };
-    for info in infos::ALL {
+    for info in Scheme::ALL.map(Scheme::info) {
         let p: &dyn TestProblem = if info.name == "respa" {
             &stiff
         } else {

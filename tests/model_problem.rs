@@ -3,7 +3,7 @@
 use particle_lab::numerics::Complex;
 use particle_lab::scenes::{find, Params, Run, Status};
 use particle_lab::stability::model_problem::{exact, Trajectory};
-use particle_lab::stability::Scheme;
+use particle_lab::stability::{characteristic, Scheme};
 
 #[test]
 fn one_step_trajectories_are_powers_of_r() {
@@ -14,7 +14,7 @@ fn one_step_trajectories_are_powers_of_r() {
         Scheme::Trapezoidal,
         Scheme::ImplicitEuler,
     ] {
-        let cp = s.characteristic();
+        let cp = characteristic(s).unwrap();
         // R(z) = -c0 / c1 for a one-step scheme.
         let c = cp.in_zeta(z);
         let rz = -c[0] / c[1];
@@ -36,7 +36,7 @@ fn ab2_trajectory_equals_the_scheme_written_out() {
     // x^{n+2} = x^{n+1} + dt/2 (3 f^{n+1} - f^n), f = alpha x, notes Example 1.2.
     let (alpha, dt) = (Complex::new(-1.0, 2.0), 0.1);
     let z = alpha.scale(dt);
-    let mut t = Trajectory::new(&Scheme::Ab2.characteristic(), z);
+    let mut t = Trajectory::new(&characteristic(Scheme::Ab2).unwrap(), z);
     let (mut prev, mut cur) = (exact(z, 0), exact(z, 1));
     assert_eq!(t.current(), prev);
     assert_eq!(t.step().unwrap(), cur);

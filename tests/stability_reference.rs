@@ -1,15 +1,14 @@
 //! The stability numerics against ../shared/REFERENCE.md ("Linear
 //! stability" and "Velocity Verlet / leapfrog" sections).
 
+use particle_lab::integrators::tableau::{LowStorage, WILLIAMSON_RK3};
 use particle_lab::numerics::Complex;
 use particle_lab::stability::axes::{imaginary_axis_extent, real_axis_intercept};
 use particle_lab::stability::locus::{boundary_locus, distance_to_locus};
 use particle_lab::stability::oscillator::{frequency_ratio, spectral_radius};
 use particle_lab::stability::region::{is_stable, stable_runs, Window};
-use particle_lab::stability::runge_kutta::{
-    low_storage_stability_polynomial, LowStorage, WILLIAMSON_RK3,
-};
-use particle_lab::stability::Scheme;
+use particle_lab::stability::runge_kutta::low_storage_stability_polynomial;
+use particle_lab::stability::{characteristic, Scheme, SCHEMES};
 
 /// (scheme, real-axis intercept, imaginary-axis extent); None = unbounded.
 /// REFERENCE.md, table "Linear stability".
@@ -27,7 +26,7 @@ const TABLE: [(Scheme, Option<f64>, Option<f64>); 10] = [
     (Scheme::Rk4, Some(-2.78529356341), Some(2.82842712475)),
     (Scheme::Ab2, Some(-1.0), Some(0.0)),
     (Scheme::Ab3, Some(-6.0 / 11.0), Some(0.72362722699)),
-    (Scheme::Leapfrog, Some(0.0), Some(1.0)),
+    (Scheme::TwoStepLeapfrog, Some(0.0), Some(1.0)),
 ];
 
 fn close(got: Option<f64>, want: Option<f64>, tol: f64) -> bool {
@@ -41,7 +40,7 @@ fn close(got: Option<f64>, want: Option<f64>, tol: f64) -> bool {
 #[test]
 fn axis_intercepts_and_extents_match_the_reference_to_1e_6() {
     for (scheme, real, imag) in TABLE {
-        let cp = scheme.characteristic();
+        let cp = characteristic(scheme).unwrap();
         let locus = boundary_locus(&cp, 1440);
         let r = real_axis_intercept(&cp, &locus);
         let i = imaginary_axis_extent(&cp, &locus);
@@ -61,7 +60,7 @@ fn axis_intercepts_and_extents_match_the_reference_to_1e_6() {
 #[test]
 fn the_computed_boundary_passes_through_the_intercepts() {
     for (scheme, real, imag) in TABLE {
-        let cp = scheme.characteristic();
+        let cp = characteristic(scheme).unwrap();
         let locus = boundary_locus(&cp, 1440);
         for z in [real.map(Complex::real), imag.map(|y| Complex::new(0.0, y))]
             .into_iter()
@@ -75,8 +74,8 @@ fn the_computed_boundary_passes_through_the_intercepts() {
 
 #[test]
 fn every_locus_point_has_a_root_on_the_unit_circle() {
-    for scheme in Scheme::ALL {
-        let cp = scheme.characteristic();
+    for scheme in SCHEMES {
+        let cp = characteristic(scheme).unwrap();
         for branch in boundary_locus(&cp, 360) {
             for (theta, z) in branch.into_iter().flatten() {
                 let pi =
@@ -103,7 +102,7 @@ fn williamson_stages_reproduce_the_rk3_polynomial_and_the_sign_slip_does_not() {
     }
     static SLIP: LowStorage = LowStorage {
         a: &[0.0, 5.0 / 9.0, -153.0 / 128.0],
-        b: &[1.0 / 3.0, 15.0 / 16.0, 8.0 / 15.0],
+        ..WILLIAMSON_RK3
     };
     let wrong = low_storage_stability_polynomial(&SLIP);
     let err: f64 = wrong.0.iter().zip(want).map(|(g, w)| (g - w).abs()).sum();
@@ -142,23 +141,32 @@ fn verlet_spectral_radius_and_numerical_frequency() {
 
 #[test]
 fn shading_follows_the_root_condition_not_the_locus() {
-    let stable = |s: Scheme, re: f64, im: f64| is_stable(&s.characteristic(), Complex::new(re, im));
+    let stable =
+        |s: Scheme, re: f64, im: f64| is_stable(&characteristic(s).unwrap(), Complex::new(re, im));
     assert!(stable(Scheme::Ab2, -0.5, 0.0) && !stable(Scheme::Ab2, -1.2, 0.0));
     assert!(stable(Scheme::Ab3, -0.3, 0.3) && !stable(Scheme::Ab3, -0.7, 0.0));
     assert!(stable(Scheme::ImplicitEuler, 2.5, 0.0) && !stable(Scheme::ImplicitEuler, 1.0, 0.5));
     assert!(stable(Scheme::Trapezoidal, -100.0, 50.0) && !stable(Scheme::Trapezoidal, 0.01, 0.0));
     // Leapfrog: the open segment (-i, i); z = i is a double root on the circle.
-    assert!(stable(Scheme::Leapfrog, 0.0, 0.99) && !stable(Scheme::Leapfrog, 0.0, 1.0));
-    assert!(!stable(Scheme::Leapfrog, -0.01, 0.5));
+    assert!(
+        stable(Scheme::TwoStepLeapfrog, 0.0, 0.99) && !stable(Scheme::TwoStepLeapfrog, 0.0, 1.0)
+    );
+    assert!(!stable(Scheme::TwoStepLeapfrog, -0.01, 0.5));
     let w = Window {
         x0: -3.0,
         x1: 1.0,
         y0: -2.0,
         y1: 2.0,
     };
-    assert!(stable_runs(&Scheme::Leapfrog.characteristic(), w, 101, 101).is_empty());
+    assert!(stable_runs(
+        &characteristic(Scheme::TwoStepLeapfrog).unwrap(),
+        w,
+        101,
+        101
+    )
+    .is_empty());
     // The shaded area of explicit Euler's disc |1 + z| <= 1 is pi, to the grid's resolution.
-    let area: f64 = stable_runs(&Scheme::ExplicitEuler.characteristic(), w, 400, 400)
+    let area: f64 = stable_runs(&characteristic(Scheme::ExplicitEuler).unwrap(), w, 400, 400)
         .iter()
         .map(|r| (r.x1 - r.x0) * (r.y1 - r.y0))
         .sum();

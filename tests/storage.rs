@@ -3,7 +3,7 @@
 //! per degree of freedom (notes sec.6.1: RK4 4N, Williamson 2N).
 //! One test in its own binary; allocations are counted per thread.
 
-use particle_lab::integrators::{build, infos, Problem};
+use particle_lab::integrators::{Problem, Scheme};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
@@ -55,13 +55,14 @@ impl Problem for Many {
 
 #[test]
 fn every_scheme_holds_the_storage_it_declares() {
-    for info in infos::ALL {
+    for scheme in Scheme::ALL {
+        let info = scheme.info();
         // Implicit schemes hold an N x N Jacobian: keep N small for them.
         let n = if info.jacobian > 0.0 { 40 } else { 20_000 };
         let p = Many(n);
         let (x0, v0) = (vec![1.0; n], vec![0.0; n]);
         let before = live();
-        let mut s = build(info.name, 4).unwrap();
+        let mut s = scheme.build(4);
         s.start(&p, &x0, &v0, 0.01).unwrap();
         for _ in 0..5 {
             s.step(&p).unwrap();

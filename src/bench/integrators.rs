@@ -3,9 +3,9 @@
 //! evaluations and the wall time per run.
 
 use super::{time_per_run, Table};
-use crate::integrators::experiments::{reference, work_point, REFERENCE_STEPS};
-use crate::integrators::{build, infos};
-use crate::problems::Kepler;
+use crate::experiments::work_point;
+use crate::integrators::Scheme;
+use crate::problems::{Kepler, TestProblem};
 
 pub const T_FINAL: f64 = 100.0;
 pub const STEPS: [u64; 4] = [2_000, 8_000, 32_000, 128_000];
@@ -15,12 +15,16 @@ const BATCHES: u32 = 4;
 
 pub fn integrators(clock: &dyn Fn() -> f64) -> Table {
     let p = Kepler { eccentricity: 0.5 };
-    let r = reference(&p, T_FINAL, REFERENCE_STEPS);
+    // Kepler's orbit is exact (Kepler's equation): no RK4 reference run.
+    let Some(r) = p.exact(T_FINAL) else {
+        unreachable!("the Kepler problem has an exact solution");
+    };
     let mut rows = Vec::new();
     let mut total_ms = 0.0;
-    for info in infos::ALL {
+    for scheme in Scheme::ALL {
+        let info = scheme.info();
         for &steps in &STEPS {
-            let mut s = build(info.name, 8).expect("a known scheme");
+            let mut s = scheme.build(8);
             let Ok(w) = work_point(&p, s.as_mut(), steps, T_FINAL, &r, clock) else {
                 rows.push(vec![
                     info.name.into(),
@@ -33,7 +37,7 @@ pub fn integrators(clock: &dyn Fn() -> f64) -> Table {
                 continue;
             };
             let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
-                let mut s = build(info.name, 8).expect("a known scheme");
+                let mut s = scheme.build(8);
                 let _ = work_point(&p, s.as_mut(), steps, T_FINAL, &r, clock);
             });
             total_ms += ms;

@@ -1,12 +1,12 @@
 //! Explicit one-step schemes on the first-order form y = (x, v),
-//! f(y) = (v, a): explicit Euler (notes eq. 11-12, Example 1.2), classical
-//! RK4 with the 4N storage of notes sec.6.1, Williamson's 2N RK3 (Example
-//! 1.4), and a Butcher-tableau stepper for start-up steps.
+//! f(y) = (v, a): explicit Euler (notes eq. 11-12, Example 1.2), any
+//! Butcher tableau (RK2, RK3, and the multistep schemes' start-up steps),
+//! classical RK4 with the 4N storage of notes sec.6.1, and Williamson's 2N
+//! RK3 (Example 1.4).
 
-use super::infos;
 use super::problem::{accumulate_rhs, rhs, Problem};
-use super::scheme::{finite, Integrator, SchemeInfo, StepError};
-use crate::stability::runge_kutta::{ButcherTableau, WILLIAMSON_RK3};
+use super::scheme::{finite, Integrator, Scheme, StepError};
+use super::tableau::{ButcherTableau, WILLIAMSON_RK3};
 
 /// The first-order state every scheme here advances.
 #[derive(Clone, Debug, Default)]
@@ -33,30 +33,91 @@ impl FirstOrder {
     }
 }
 
-/// One step of an explicit Runge-Kutta scheme given by its tableau, with
-/// one register per stage (used for start-up steps, not for storage claims).
-pub fn butcher_step(p: &dyn Problem, t: &ButcherTableau, s: &mut FirstOrder) {
-    let len = s.y.len();
-    let c: Vec<f64> = t.a.iter().map(|row| row.iter().sum()).collect();
-    let mut k: Vec<Vec<f64>> = Vec::with_capacity(t.b.len());
-    let mut arg = vec![0.0; len];
-    for (i, row) in t.a.iter().enumerate() {
-        arg.copy_from_slice(&s.y);
-        for (a, kj) in row.iter().zip(&k) {
-            for (g, kv) in arg.iter_mut().zip(kj) {
-                *g += s.dt * a * kv;
+/// The registers of an explicit Runge-Kutta step: the stage argument and
+/// one evaluation per stage.
+#[derive(Clone, Debug, Default)]
+pub struct Stages {
+    arg: Vec<f64>,
+    k: Vec<Vec<f64>>,
+}
+
+impl Stages {
+    pub fn new(t: &ButcherTableau, len: usize) -> Self {
+        Stages {
+            arg: vec![0.0; len],
+            k: vec![vec![0.0; len]; t.b.len()],
+        }
+    }
+
+    /// One step of the tableau's scheme from s.
+    pub fn step(&mut self, p: &dyn Problem, t: &ButcherTableau, s: &mut FirstOrder) {
+        for (i, row) in t.a.iter().enumerate() {
+            self.arg.copy_from_slice(&s.y);
+            for (a, kj) in row.iter().zip(&self.k) {
+                for (g, kv) in self.arg.iter_mut().zip(kj) {
+                    *g += s.dt * a * kv;
+                }
+            }
+            rhs(p, &self.arg, s.t + t.c[i] * s.dt, &mut self.k[i]);
+        }
+        for (b, ki) in t.b.iter().zip(&self.k) {
+            for (y, kv) in s.y.iter_mut().zip(ki) {
+                *y += s.dt * b * kv;
             }
         }
-        let mut ki = vec![0.0; len];
-        rhs(p, &arg, s.t + c[i] * s.dt, &mut ki);
-        k.push(ki);
+        s.t += s.dt;
     }
-    for (b, ki) in t.b.iter().zip(&k) {
-        for (y, kv) in s.y.iter_mut().zip(ki) {
-            *y += s.dt * b * kv;
+}
+
+/// One step of a tableau's scheme with registers that are freed after it
+/// (the start-up steps of the multistep schemes, which must not count in
+/// their storage).
+pub fn butcher_step(p: &dyn Problem, t: &ButcherTableau, s: &mut FirstOrder) {
+    Stages::new(t, s.y.len()).step(p, t, s);
+}
+
+/// An explicit Runge-Kutta scheme given by its tableau (RK2, RK3): the
+/// state, the stage argument and one register per stage ((s + 2) N).
+pub struct ExplicitRk {
+    scheme: Scheme,
+    tableau: &'static ButcherTableau,
+    s: FirstOrder,
+    stages: Stages,
+}
+
+impl ExplicitRk {
+    pub fn new(scheme: Scheme, tableau: &'static ButcherTableau) -> Self {
+        ExplicitRk {
+            scheme,
+            tableau,
+            s: FirstOrder::default(),
+            stages: Stages::default(),
         }
     }
-    s.t += s.dt;
+}
+
+impl Integrator for ExplicitRk {
+    fn scheme(&self) -> Scheme {
+        self.scheme
+    }
+    fn start(
+        &mut self,
+        _p: &dyn Problem,
+        x0: &[f64],
+        v0: &[f64],
+        dt: f64,
+    ) -> Result<(), StepError> {
+        self.s = FirstOrder::new(x0, v0, dt);
+        self.stages = Stages::new(self.tableau, self.s.y.len());
+        Ok(())
+    }
+    fn step(&mut self, p: &dyn Problem) -> Result<(), StepError> {
+        self.stages.step(p, self.tableau, &mut self.s);
+        finite(&self.s.y)
+    }
+    fn state(&self) -> (f64, &[f64], &[f64]) {
+        self.s.state()
+    }
 }
 
 /// x^{n+1} = x^n + dt u^n, u^{n+1} = u^n + dt a^n: registers y and f (2N).
@@ -67,8 +128,8 @@ pub struct ExplicitEuler {
 }
 
 impl Integrator for ExplicitEuler {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::EXPLICIT_EULER
+    fn scheme(&self) -> Scheme {
+        Scheme::ExplicitEuler
     }
     fn start(
         &mut self,
@@ -94,6 +155,16 @@ impl Integrator for ExplicitEuler {
     }
 }
 
+/// The classical tableau ([`super::tableau::CLASSICAL_RK4`]) as the 4N
+/// form runs it: (stage time c_i, weight 6 b_i in the sum, a_{i+1,i}, the
+/// offset of the next stage's argument; the rest of its row is zero).
+pub const RK4_STAGES: [(f64, f64, f64); 4] = [
+    (0.0, 1.0, 0.5),
+    (0.5, 2.0, 0.5),
+    (0.5, 2.0, 1.0),
+    (1.0, 1.0, 0.0),
+];
+
 /// Classical RK4 with the notes' 4N registers: y, the argument of f, the
 /// evaluation of f, and the accumulated k1 + 2k2 + 2k3 + k4 (sec.6.1).
 #[derive(Default)]
@@ -105,8 +176,8 @@ pub struct ClassicalRk4 {
 }
 
 impl Integrator for ClassicalRk4 {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::RK4
+    fn scheme(&self) -> Scheme {
+        Scheme::Rk4
     }
     fn start(
         &mut self,
@@ -122,16 +193,9 @@ impl Integrator for ClassicalRk4 {
     }
     fn step(&mut self, p: &dyn Problem) -> Result<(), StepError> {
         let (t, dt) = (self.s.t, self.s.dt);
-        // (stage time, weight in the sum, offset of the next argument)
-        let stages = [
-            (0.0, 1.0, 0.5),
-            (0.5, 2.0, 0.5),
-            (0.5, 2.0, 1.0),
-            (1.0, 1.0, 0.0),
-        ];
         self.arg.copy_from_slice(&self.s.y);
         self.acc.fill(0.0);
-        for (c, w, next) in stages {
+        for (c, w, next) in RK4_STAGES {
             rhs(p, &self.arg, t + c * dt, &mut self.k);
             for i in 0..self.k.len() {
                 self.acc[i] += w * self.k[i];
@@ -158,12 +222,9 @@ pub struct WilliamsonRk3 {
     q: Vec<f64>,
 }
 
-/// Stage times of Williamson's RK3 (REFERENCE.md: 0, 1/3, 3/4).
-const WILLIAMSON_C: [f64; 3] = [0.0, 1.0 / 3.0, 0.75];
-
 impl Integrator for WilliamsonRk3 {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::WILLIAMSON_RK3
+    fn scheme(&self) -> Scheme {
+        Scheme::WilliamsonRk3
     }
     fn start(
         &mut self,
@@ -182,7 +243,7 @@ impl Integrator for WilliamsonRk3 {
             .a
             .iter()
             .zip(WILLIAMSON_RK3.b)
-            .zip(&WILLIAMSON_C)
+            .zip(WILLIAMSON_RK3.c)
         {
             self.q.iter_mut().for_each(|q| *q *= a);
             accumulate_rhs(p, &self.s.y, t + c * dt, dt, &mut self.q);
@@ -195,5 +256,22 @@ impl Integrator for WilliamsonRk3 {
     }
     fn state(&self) -> (f64, &[f64], &[f64]) {
         self.s.state()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RK4_STAGES;
+    use crate::integrators::tableau::CLASSICAL_RK4 as T;
+
+    #[test]
+    fn the_4n_stages_are_the_classical_tableau() {
+        for (i, (c, w, next)) in RK4_STAGES.iter().enumerate() {
+            assert_eq!(*c, T.c[i]);
+            assert!((w - 6.0 * T.b[i]).abs() < 1e-15);
+            let row = T.a.get(i + 1).copied().unwrap_or(&[]);
+            assert_eq!(row.last().copied().unwrap_or(0.0), *next);
+            assert!(row.iter().rev().skip(1).all(|a| *a == 0.0));
+        }
     }
 }

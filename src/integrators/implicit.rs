@@ -3,9 +3,8 @@
 //! solved by Newton's method with the problem's Jacobian.
 
 use super::explicit::FirstOrder;
-use super::infos;
 use super::problem::{rhs, Problem};
-use super::scheme::{Integrator, SchemeInfo, StepError};
+use super::scheme::{Integrator, Scheme, StepError};
 use crate::numerics::linalg::solve_in_place;
 
 /// Newton stops when the correction is below this, relative to |y| + 1.
@@ -13,9 +12,13 @@ pub const NEWTON_TOLERANCE: f64 = 1e-12;
 /// And gives up (reporting it) after this many iterations.
 pub const NEWTON_MAX_ITERATIONS: u32 = 20;
 
+/// theta of implicit Euler (notes sec.5.0.1) and of the trapezoidal rule.
+pub const IMPLICIT_EULER_THETA: f64 = 1.0;
+pub const TRAPEZOIDAL_THETA: f64 = 0.5;
+
 pub struct Theta {
     theta: f64,
-    info: &'static SchemeInfo,
+    scheme: Scheme,
     s: FirstOrder,
     next: Vec<f64>,
     f: Vec<f64>,
@@ -28,10 +31,10 @@ pub struct Theta {
 }
 
 impl Theta {
-    fn new(theta: f64, info: &'static SchemeInfo) -> Self {
+    fn new(theta: f64, scheme: Scheme) -> Self {
         Theta {
             theta,
-            info,
+            scheme,
             s: FirstOrder::default(),
             next: Vec::new(),
             f: Vec::new(),
@@ -45,11 +48,11 @@ impl Theta {
     }
 
     pub fn implicit_euler() -> Self {
-        Theta::new(1.0, &infos::IMPLICIT_EULER)
+        Theta::new(IMPLICIT_EULER_THETA, Scheme::ImplicitEuler)
     }
 
     pub fn trapezoidal() -> Self {
-        Theta::new(0.5, &infos::TRAPEZOIDAL)
+        Theta::new(TRAPEZOIDAL_THETA, Scheme::Trapezoidal)
     }
 
     /// I - dt theta J_f with J_f = [[0, I], [da/dx, da/dv]] (size 2n).
@@ -74,8 +77,8 @@ impl Theta {
 }
 
 impl Integrator for Theta {
-    fn info(&self) -> &'static SchemeInfo {
-        self.info
+    fn scheme(&self) -> Scheme {
+        self.scheme
     }
 
     fn start(

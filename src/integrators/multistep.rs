@@ -6,14 +6,17 @@
 //! advances by dt per call from the first one.
 
 use super::explicit::{butcher_step, FirstOrder};
-use super::infos;
 use super::problem::{rhs, Problem};
-use super::scheme::{finite, Integrator, SchemeInfo, StepError};
-use crate::stability::runge_kutta::{ButcherTableau, HEUN_RK2, KUTTA_RK3};
+use super::scheme::{finite, Integrator, Scheme, StepError};
+use super::tableau::{ButcherTableau, HEUN_RK2, KUTTA_RK3};
+
+/// beta_j of AB2 and AB3, newest first (notes Example 1.2).
+pub const AB2_BETA: [f64; 2] = [1.5, -0.5];
+pub const AB3_BETA: [f64; 3] = [23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0];
 
 /// y^{n+1} = y^n + dt sum_j beta_j f^{n-j}.
 pub struct AdamsBashforth {
-    info: &'static SchemeInfo,
+    scheme: Scheme,
     beta: &'static [f64],
     starter: &'static ButcherTableau,
     s: FirstOrder,
@@ -24,24 +27,16 @@ pub struct AdamsBashforth {
 
 impl AdamsBashforth {
     pub fn ab2() -> Self {
-        Self::new(&infos::AB2, &[1.5, -0.5], &HEUN_RK2)
+        Self::new(Scheme::Ab2, &AB2_BETA, &HEUN_RK2)
     }
 
     pub fn ab3() -> Self {
-        Self::new(
-            &infos::AB3,
-            &[23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0],
-            &KUTTA_RK3,
-        )
+        Self::new(Scheme::Ab3, &AB3_BETA, &KUTTA_RK3)
     }
 
-    fn new(
-        info: &'static SchemeInfo,
-        beta: &'static [f64],
-        starter: &'static ButcherTableau,
-    ) -> Self {
+    fn new(scheme: Scheme, beta: &'static [f64], starter: &'static ButcherTableau) -> Self {
         AdamsBashforth {
-            info,
+            scheme,
             beta,
             starter,
             s: FirstOrder::default(),
@@ -58,8 +53,8 @@ impl AdamsBashforth {
 }
 
 impl Integrator for AdamsBashforth {
-    fn info(&self) -> &'static SchemeInfo {
-        self.info
+    fn scheme(&self) -> Scheme {
+        self.scheme
     }
 
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
@@ -102,8 +97,8 @@ pub struct TwoStepLeapfrog {
 }
 
 impl Integrator for TwoStepLeapfrog {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::TWO_STEP_LEAPFROG
+    fn scheme(&self) -> Scheme {
+        Scheme::TwoStepLeapfrog
     }
 
     fn start(

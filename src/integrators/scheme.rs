@@ -1,4 +1,5 @@
-//! The Integrator trait and what every scheme declares about itself.
+//! The Integrator trait, the schemes by name, and how a step fails.
+//! What each scheme declares is in [`super::catalogue`].
 
 use super::problem::Problem;
 use std::fmt;
@@ -14,22 +15,25 @@ pub enum Evals {
     Respa,
 }
 
-/// What a scheme declares; the tests measure each claim.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SchemeInfo {
-    pub name: &'static str,
-    pub label: &'static str,
-    /// Global order of accuracy.
-    pub order: u32,
-    /// Storage in f64 words per degree of freedom of the first-order state
-    /// y = (x, v) (N in notes sec.6.1), the state itself included.
-    pub storage: f64,
-    /// Extra storage in multiples of N^2 (the implicit schemes' Jacobians).
-    pub jacobian: f64,
-    pub evals: Evals,
-    pub symplectic: bool,
-    /// Where the notes give it.
-    pub notes: &'static str,
+/// A scheme of the notes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Scheme {
+    ExplicitEuler,
+    ImplicitEuler,
+    Trapezoidal,
+    Ab2,
+    Ab3,
+    TwoStepLeapfrog,
+    StaggeredLeapfrog,
+    StormerVerlet,
+    VelocityVerlet,
+    PositionVerlet,
+    VelocityCorrectedVerlet,
+    Rk2,
+    Rk3,
+    Rk4,
+    WilliamsonRk3,
+    Respa,
 }
 
 /// Why a step could not be taken.
@@ -54,7 +58,8 @@ impl fmt::Display for StepError {
 }
 
 pub trait Integrator {
-    fn info(&self) -> &'static SchemeInfo;
+    /// Which scheme of the catalogue this is.
+    fn scheme(&self) -> Scheme;
 
     /// Starts at t = 0 from (x0, v0) with step dt. Multistep schemes and
     /// those that run ahead of their output do their stated start-up here.

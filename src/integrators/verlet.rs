@@ -5,9 +5,8 @@
 //! latest velocity estimate they have, which is why they are then no longer
 //! time reversible (notes footnote 1).
 
-use super::infos;
 use super::problem::Problem;
-use super::scheme::{finite, Integrator, SchemeInfo, StepError};
+use super::scheme::{finite, Integrator, Scheme, StepError};
 
 /// Second-order state (t, x, v) and the step.
 #[derive(Clone, Debug, Default)]
@@ -41,8 +40,8 @@ pub struct VelocityVerlet {
 }
 
 impl Integrator for VelocityVerlet {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::VELOCITY_VERLET
+    fn scheme(&self) -> Scheme {
+        Scheme::VelocityVerlet
     }
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
         self.s = Phase::new(x0, v0, dt);
@@ -76,8 +75,8 @@ pub struct PositionVerlet {
 }
 
 impl Integrator for PositionVerlet {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::POSITION_VERLET
+    fn scheme(&self) -> Scheme {
+        Scheme::PositionVerlet
     }
     fn start(
         &mut self,
@@ -113,15 +112,15 @@ impl Integrator for PositionVerlet {
 /// u^{1/2} = u^0 + dt/2 a(x^0). The synchronised velocity reported is
 /// u^{n-1/2} + dt/2 a(x^n). Registers x, u, a, v (2N).
 #[derive(Default)]
-pub struct Leapfrog {
+pub struct StaggeredLeapfrog {
     s: Phase,
     half: Vec<f64>,
     a: Vec<f64>,
 }
 
-impl Integrator for Leapfrog {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::LEAPFROG
+impl Integrator for StaggeredLeapfrog {
+    fn scheme(&self) -> Scheme {
+        Scheme::StaggeredLeapfrog
     }
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
         self.s = Phase::new(x0, v0, dt);
@@ -174,8 +173,8 @@ impl StormerVerlet {
 }
 
 impl Integrator for StormerVerlet {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::STORMER_VERLET
+    fn scheme(&self) -> Scheme {
+        Scheme::StormerVerlet
     }
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
         self.s = Phase::new(x0, v0, dt);
@@ -227,8 +226,8 @@ pub struct VelocityCorrectedVerlet {
 }
 
 impl Integrator for VelocityCorrectedVerlet {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::VELOCITY_CORRECTED_VERLET
+    fn scheme(&self) -> Scheme {
+        Scheme::VelocityCorrectedVerlet
     }
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
         let n = x0.len();
@@ -304,8 +303,8 @@ impl Respa {
 }
 
 impl Integrator for Respa {
-    fn info(&self) -> &'static SchemeInfo {
-        &infos::RESPA
+    fn scheme(&self) -> Scheme {
+        Scheme::Respa
     }
     fn start(&mut self, p: &dyn Problem, x0: &[f64], v0: &[f64], dt: f64) -> Result<(), StepError> {
         self.s = Phase::new(x0, v0, dt);

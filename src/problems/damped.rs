@@ -27,6 +27,16 @@ pub fn damped_mode(omega2: f64, gamma: f64, x0: f64, v0: f64, t: f64) -> (f64, f
     (x.re, v.re)
 }
 
+/// The rates r of x'' + gamma x' + omega2 x = 0, the roots of
+/// r^2 + gamma r + omega2 = 0 (the same as `damped_mode` uses).
+pub fn damped_rates(omega2: f64, gamma: f64) -> Vec<Complex> {
+    let disc = Complex::real(0.25 * gamma * gamma - omega2).sqrt();
+    vec![
+        Complex::real(-0.5 * gamma) + disc,
+        Complex::real(-0.5 * gamma) - disc,
+    ]
+}
+
 pub struct DampedOscillator {
     pub omega: f64,
     pub gamma: f64,
@@ -61,5 +71,8 @@ impl TestProblem for DampedOscillator {
     }
     fn period(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.omega
+    }
+    fn rates(&self) -> Option<Vec<Complex>> {
+        Some(damped_rates(self.omega * self.omega, self.gamma))
     }
 }

@@ -12,7 +12,7 @@ mod oscillator;
 mod pendulum;
 mod stiff;
 
-pub use damped::{damped_mode, DampedOscillator};
+pub use damped::{damped_mode, damped_rates, DampedOscillator};
 pub use kepler::Kepler;
 pub use lj_dimer::LjDimer;
 pub use oscillator::Oscillator;
@@ -20,6 +20,7 @@ pub use pendulum::Pendulum;
 pub use stiff::StiffPair;
 
 use crate::integrators::Problem;
+use crate::numerics::Complex;
 
 /// A problem with a starting point, a time scale, and (where it exists) an
 /// exact solution.
@@ -37,5 +38,11 @@ pub trait TestProblem: Problem {
     }
     fn portrait_axes(&self) -> (&'static str, &'static str) {
         ("x", "v")
+    }
+    /// For a linear problem, the eigenvalues lambda of its first-order
+    /// system y' = A y: each scheme is stable where every lambda dt lies in
+    /// its region (notes sec.5). None for a nonlinear problem.
+    fn rates(&self) -> Option<Vec<Complex>> {
+        None
     }
 }

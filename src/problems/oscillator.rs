@@ -2,6 +2,7 @@
 
 use super::TestProblem;
 use crate::integrators::Problem;
+use crate::numerics::Complex;
 
 pub struct Oscillator {
     pub omega: f64,
@@ -33,5 +34,11 @@ impl TestProblem for Oscillator {
     }
     fn period(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.omega
+    }
+    fn rates(&self) -> Option<Vec<Complex>> {
+        Some(vec![
+            Complex::new(0.0, self.omega),
+            Complex::new(0.0, -self.omega),
+        ])
     }
 }

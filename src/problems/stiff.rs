@@ -5,8 +5,9 @@
 //! long after the fast mode has died, while implicit schemes do not care.
 //! Exact by normal modes. Split for r-RESPA: the bond is fast, the trap slow.
 
-use super::{damped_mode, TestProblem};
+use super::{damped_mode, damped_rates, TestProblem};
 use crate::integrators::{Problem, Split};
+use crate::numerics::Complex;
 
 pub struct StiffPair {
     pub stiffness: f64,
@@ -74,6 +75,15 @@ impl TestProblem for StiffPair {
     }
     fn period(&self) -> f64 {
         2.0 * std::f64::consts::PI
+    }
+    /// The centre of mass (s'' = -s) and the bond (d'' = -(1 + 2k) d - 2c d').
+    fn rates(&self) -> Option<Vec<Complex>> {
+        let mut r = damped_rates(1.0, 0.0);
+        r.extend(damped_rates(
+            1.0 + 2.0 * self.stiffness,
+            2.0 * self.damping(),
+        ));
+        Some(r)
     }
     fn portrait_axes(&self) -> (&'static str, &'static str) {
         ("x1", "v1")

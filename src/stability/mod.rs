@@ -15,5 +15,6 @@ pub mod region;
 pub mod runge_kutta;
 pub mod schemes;
 
+pub use crate::integrators::Scheme;
 pub use characteristic::CharPoly;
-pub use schemes::Scheme;
+pub use schemes::{characteristic, SCHEMES};

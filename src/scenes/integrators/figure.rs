@@ -1,44 +1,38 @@
-//! The integrators scene's figure, one layout per view.
+//! The integrators scene's figure: the overview's four panels here, the
+//! sweeps' panels in `sweep_figure`.
 
-use super::sweeps::REVERSAL_STEPS;
-use super::Integrators;
-use crate::render::{finite_range, log10, Axis, Figure, Item, Panel, Rgba};
+use super::{sweep_figure, Integrators, View};
+use crate::experiments::sweep::REVERSAL_STEPS;
+use crate::render::range::{decades, padded};
+use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
 
-const QUADRANTS: [[f64; 4]; 4] = [
+pub const QUADRANTS: [[f64; 4]; 4] = [
     [0.0, 0.0, 0.5, 0.5],
     [0.5, 0.0, 1.0, 0.5],
     [0.0, 0.5, 0.5, 1.0],
     [0.5, 0.5, 1.0, 1.0],
 ];
-const HALVES: [[f64; 4]; 2] = [[0.0, 0.0, 0.5, 1.0], [0.5, 0.0, 1.0, 1.0]];
 
 pub fn build(s: &Integrators) -> Figure {
-    let panels = match s.view.as_str() {
-        "convergence" => convergence(s),
-        "work-precision" => work_precision(s),
-        _ => vec![portrait(s), energy(s), area(s), reversal(s)],
+    let panels = match s.view {
+        View::Convergence => sweep_figure::convergence(s),
+        View::WorkPrecision => sweep_figure::work_precision(s),
+        View::Overview => vec![portrait(s), energy(s), area(s), reversal(s)],
     };
     Figure { panels }
 }
 
-/// A range holding every finite value, padded; `fallback` if there is none.
-fn bounds(values: impl Iterator<Item = f64>, pad: f64, fallback: (f64, f64)) -> (f64, f64) {
-    let Some((lo, hi)) = finite_range(values) else {
-        return fallback;
-    };
-    let span = (hi - lo).max(1e-12);
-    (lo - pad * span, hi + pad * span)
-}
-
-fn progress_note(s: &Integrators) -> String {
-    if s.sweeps.done() {
+/// " (computing: 40%)" while the sweep runs.
+pub fn progress_note(s: &Integrators) -> String {
+    if s.sweep.done() {
         String::new()
     } else {
-        format!(" (computing: {:.0}%)", 100.0 * s.sweeps.progress())
+        let done = crate::work::Sliced::progress(&s.sweep);
+        format!(" (computing: {:.0}%)", 100.0 * done)
     }
 }
 
-fn line(points: Vec<(f64, f64)>, i: usize, label: Option<String>) -> Item {
+pub fn line(points: Vec<(f64, f64)>, i: usize, label: Option<String>) -> Item {
     Item::Line {
         points,
         color: Rgba::palette(i),
@@ -47,16 +41,34 @@ fn line(points: Vec<(f64, f64)>, i: usize, label: Option<String>) -> Item {
     }
 }
 
+/// A line of text in the middle of a panel that has nothing to show yet.
+pub fn hint(x: (f64, f64), y: (f64, f64), text: &str) -> Item {
+    Item::Text {
+        at: (x.0 + 0.05 * (x.1 - x.0), 0.5 * (y.0 + y.1)),
+        text: text.into(),
+        color: Rgba::GREY,
+    }
+}
+
+/// The time axis: up to now, and at least one period of the problem.
+fn time_axis(s: &Integrators) -> (f64, f64) {
+    (0.0, s.t().max(s.problem().period()))
+}
+
 fn portrait(s: &Integrators) -> Panel {
-    let (xl, yl) = s.problem.portrait_axes();
+    let p = s.problem();
+    let (xl, yl) = p.portrait_axes();
     let mut items = Vec::new();
-    if s.problem.exact(0.0).is_some() {
-        let exact: Vec<(f64, f64)> = s
-            .samples
-            .rows
-            .iter()
-            .filter_map(|(t, _)| s.problem.exact(*t).map(|(x, v)| s.problem.portrait(&x, &v)))
+    let mut all: Vec<(f64, f64)> = Vec::new();
+    if p.exact(0.0).is_some() {
+        // The exact orbit over the run, and at least over one period, so the
+        // first frame shows where the schemes should go.
+        let t_end = s.t().max(p.period());
+        let exact: Vec<(f64, f64)> = (0..=400)
+            .filter_map(|k| p.exact(t_end * k as f64 / 400.0))
+            .map(|(x, v)| p.portrait(&x, &v))
             .collect();
+        all.extend(&exact);
         items.push(Item::Line {
             points: exact,
             color: Rgba(0, 0, 0, 0.35),
@@ -65,28 +77,71 @@ fn portrait(s: &Integrators) -> Panel {
         });
     }
     for (i, tr) in s.tracks.iter().enumerate() {
-        items.push(line(s.samples.portrait(i), i, Some(tr.info.label.into())));
-        if let Some(&(x, y)) = s.samples.portrait(i).last() {
+        let points = s.samples.portrait(i);
+        all.extend(&points);
+        if let Some(&last) = points.last() {
             items.push(Item::Markers {
-                points: vec![(x, y)],
+                points: vec![last],
                 color: Rgba::palette(i),
                 size: 4,
                 label: None,
             });
         }
+        items.push(line(points, i, Some(tr.scheme.label().into())));
     }
-    let all: Vec<(f64, f64)> = (0..s.tracks.len())
-        .flat_map(|i| s.samples.portrait(i))
-        .collect();
-    let x = bounds(all.iter().map(|p| p.0), 0.08, (-1.0, 1.0));
-    let y = bounds(all.iter().map(|p| p.1), 0.08, (-1.0, 1.0));
+    let x = padded(all.iter().map(|p| p.0), 0.08, (-1.0, 1.0));
+    let y = padded(all.iter().map(|p| p.1), 0.08, (-1.0, 1.0));
+    if s.steps == 0 {
+        items.push(hint(x, y, "press Play: each scheme's orbit is drawn here"));
+    }
     Panel {
         id: "portrait",
-        title: format!("phase portrait, t = {:.3}", s.steps as f64 * s.dt),
+        title: format!("phase portrait, t = {:.3}", s.t()),
         frame: QUADRANTS[0],
         x: Axis::linear(xl, x.0, x.1),
         y: Axis::linear(yl, y.0, y.1),
-        equal_aspect: s.problem.portrait_axes() == ("x", "y"),
+        equal_aspect: p.portrait_axes() == ("x", "y"),
+        mesh: true,
+        items,
+        ..Panel::default()
+    }
+}
+
+/// A quantity sampled against t, on a log axis, one curve per track.
+fn time_panel(
+    s: &Integrators,
+    (id, title, ylabel): (&'static str, &str, &str),
+    column: usize,
+    of: fn(f64) -> f64,
+) -> Panel {
+    let mut items = Vec::new();
+    let mut ys = Vec::new();
+    for (i, tr) in s.tracks.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = s
+            .samples
+            .column(i, column)
+            .into_iter()
+            .map(|(t, e)| (t, log10(of(e))))
+            .collect();
+        ys.extend(pts.iter().map(|p| p.1));
+        items.push(line(pts, i, Some(tr.scheme.label().into())));
+    }
+    let x = time_axis(s);
+    let y = decades(ys, -17.0, (-16.0, 0.0));
+    if s.steps == 0 {
+        items.push(hint(
+            x,
+            y,
+            &format!("press Play: {ylabel} of each scheme against t"),
+        ));
+    }
+    Panel {
+        id,
+        title: title.into(),
+        frame: QUADRANTS[if id == "energy" { 1 } else { 2 }],
+        x: Axis::linear("t", x.0, x.1),
+        y: Axis::log10(ylabel, y.0, y.1),
+        equal_aspect: false,
         mesh: true,
         items,
         ..Panel::default()
@@ -94,61 +149,19 @@ fn portrait(s: &Integrators) -> Panel {
 }
 
 fn energy(s: &Integrators) -> Panel {
-    let mut items = Vec::new();
-    let mut ys = Vec::new();
-    for (i, tr) in s.tracks.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = s
-            .samples
-            .column(i, 0)
-            .into_iter()
-            .map(|(t, e)| (t, log10(e)))
-            .collect();
-        ys.extend(pts.iter().map(|p| p.1));
-        items.push(line(pts, i, Some(tr.info.label.into())));
-    }
-    let y = bounds(ys.into_iter(), 0.05, (-16.0, 0.0));
-    let t_max = (s.steps as f64 * s.dt).max(s.dt);
-    Panel {
-        id: "energy",
-        title: "relative energy error |ΔE| / |E0|".into(),
-        frame: QUADRANTS[1],
-        x: Axis::linear("t", 0.0, t_max),
-        y: Axis::log10("|ΔE|/|E0|", y.0.max(-17.0), y.1.max(y.0 + 1.0)),
-        equal_aspect: false,
-        mesh: true,
-        items,
-        ..Panel::default()
-    }
+    let title = ("energy", "relative energy error |ΔE| / |E0|", "|ΔE|/|E0|");
+    time_panel(s, title, 0, |e| e)
 }
 
 /// |area ratio - 1| on a log axis: a symplectic scheme's stays at the
 /// measurement's noise, a dissipative one's grows by decades.
 fn area(s: &Integrators) -> Panel {
-    let mut items = Vec::new();
-    let mut ys = Vec::new();
-    for (i, tr) in s.tracks.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = s
-            .samples
-            .column(i, 3)
-            .into_iter()
-            .map(|(t, r)| (t, log10((r - 1.0).abs())))
-            .collect();
-        ys.extend(pts.iter().map(|p| p.1));
-        items.push(line(pts, i, Some(tr.info.label.into())));
-    }
-    let y = bounds(ys.into_iter(), 0.05, (-12.0, 0.0));
-    let t_max = (s.steps as f64 * s.dt).max(s.dt);
-    Panel {
-        id: "area",
-        title: "phase-space area of a loop of initial conditions: |ratio - 1|".into(),
-        frame: QUADRANTS[2],
-        x: Axis::linear("t", 0.0, t_max),
-        y: Axis::log10("|area ratio - 1|", y.0.max(-16.0), y.1.max(y.0 + 1.0)),
-        equal_aspect: false,
-        mesh: true,
-        items,
-        ..Panel::default()
-    }
+    let title = (
+        "area",
+        "phase-space area of a loop of initial conditions: |ratio - 1|",
+        "|area ratio - 1|",
+    );
+    time_panel(s, title, 3, |r| (r - 1.0).abs())
 }
 
 fn reversal(s: &Integrators) -> Panel {
@@ -161,7 +174,7 @@ fn reversal(s: &Integrators) -> Panel {
     for (i, tr) in s.tracks.iter().enumerate() {
         let pts: Vec<(f64, f64)> = xs
             .iter()
-            .zip(&s.sweeps.reversal[i])
+            .zip(&s.sweep.reversal[i])
             .map(|(x, d)| (*x, log10(*d)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
@@ -171,9 +184,9 @@ fn reversal(s: &Integrators) -> Panel {
             size: 3,
             label: None,
         });
-        items.push(line(pts, i, Some(tr.info.label.into())));
+        items.push(line(pts, i, Some(tr.scheme.label().into())));
     }
-    let y = bounds(ys.into_iter(), 0.05, (-16.0, 0.0));
+    let y = decades(ys, -17.0, (-16.0, 0.0));
     Panel {
         id: "reversibility",
         title: format!(
@@ -182,148 +195,10 @@ fn reversal(s: &Integrators) -> Panel {
         ),
         frame: QUADRANTS[3],
         x: Axis::log10("N", 0.8, 4.2),
-        y: Axis::log10("distance", y.0, y.1.max(y.0 + 1.0)),
+        y: Axis::log10("distance", y.0, y.1),
         equal_aspect: false,
         mesh: true,
         items,
         ..Panel::default()
     }
-}
-
-/// Where a sweep panel goes and what it says.
-struct Place {
-    id: &'static str,
-    frame: [f64; 4],
-    title: String,
-}
-
-/// Log-log panel of `cell(track, k)` against `x(k)`, one curve per track.
-fn sweep_panel(
-    s: &Integrators,
-    place: Place,
-    x: (&str, Vec<Option<f64>>),
-    ylabel: &str,
-    cell: &dyn Fn(usize, usize) -> (Option<f64>, f64),
-    label: &dyn Fn(usize) -> String,
-) -> Panel {
-    let Place { id, frame, title } = place;
-    let mut items = Vec::new();
-    let (mut xs, mut ys) = (Vec::new(), Vec::new());
-    for i in 0..s.tracks.len() {
-        let pts: Vec<(f64, f64)> = (0..x.1.len())
-            .map(|k| {
-                let (cx, y) = cell(i, k);
-                (log10(cx.or(x.1[k]).unwrap_or(f64::NAN)), log10(y))
-            })
-            .collect();
-        xs.extend(pts.iter().map(|p| p.0));
-        ys.extend(pts.iter().filter(|p| p.0.is_finite()).map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(i),
-            size: 3,
-            label: None,
-        });
-        items.push(line(pts, i, Some(label(i))));
-    }
-    let xb = bounds(xs.into_iter(), 0.05, (-4.0, 0.0));
-    let yb = bounds(ys.into_iter(), 0.05, (-16.0, 0.0));
-    Panel {
-        id,
-        title,
-        frame,
-        x: Axis::log10(x.0, xb.0, xb.1.max(xb.0 + 1.0)),
-        y: Axis::log10(ylabel, yb.0.max(-17.0), yb.1.max(yb.0 + 1.0)),
-        equal_aspect: false,
-        mesh: true,
-        items,
-        ..Panel::default()
-    }
-}
-
-fn convergence(s: &Integrators) -> Vec<Panel> {
-    let dts: Vec<Option<f64>> = s.sweeps.dts().into_iter().map(Some).collect();
-    let note = progress_note(s);
-    let global = Place {
-        id: "convergence",
-        frame: HALVES[0],
-        title: format!(
-            "global error at t = {} against dt{note}",
-            s.sweeps.t_final()
-        ),
-    };
-    let global = sweep_panel(
-        s,
-        global,
-        ("dt", dts.clone()),
-        "error",
-        &|i, k| (None, s.sweeps.global[i][k]),
-        &|i| {
-            let info = s.tracks[i].info;
-            format!(
-                "{}: slope {:.2} (order {})",
-                info.label,
-                s.sweeps.fitted(&s.sweeps.global[i]),
-                info.order
-            )
-        },
-    );
-    let local = Place {
-        id: "local",
-        frame: HALVES[1],
-        title: format!("local error of one step (Stormer: position form){note}"),
-    };
-    let local = sweep_panel(
-        s,
-        local,
-        ("dt", dts),
-        "error",
-        &|i, k| (None, s.sweeps.local[i][k]),
-        &|i| {
-            format!(
-                "{}: slope {:.2}",
-                s.tracks[i].info.label,
-                s.sweeps.fitted(&s.sweeps.local[i])
-            )
-        },
-    );
-    vec![global, local]
-}
-
-fn work_precision(s: &Integrators) -> Vec<Panel> {
-    let none: Vec<Option<f64>> = vec![None; s.sweeps.steps.len()];
-    let note = progress_note(s);
-    let label = |i: usize| s.tracks[i].info.label.to_string();
-    let forces = Place {
-        id: "work-forces",
-        frame: HALVES[0],
-        title: format!(
-            "error at t = {} against force evaluations{note}",
-            s.sweeps.t_final()
-        ),
-    };
-    let by_forces = sweep_panel(
-        s,
-        forces,
-        ("force evaluations", none.clone()),
-        "error",
-        &|i, k| s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.forces as f64), w.error)),
-        &label,
-    );
-    let time = Place {
-        id: "work-time",
-        frame: HALVES[1],
-        title: format!("error against wall time{note}"),
-    };
-    let by_time = sweep_panel(
-        s,
-        time,
-        ("milliseconds", none),
-        "error",
-        &|i, k| {
-            s.sweeps.work[i][k].map_or((None, f64::NAN), |w| (Some(w.millis.max(1e-4)), w.error))
-        },
-        &label,
-    );
-    vec![by_forces, by_time]
 }

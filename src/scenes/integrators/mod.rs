@@ -2,58 +2,61 @@
 //! chosen for how they break schemes. Views: the phase portrait, energy
 //! error, phase-space area and reversibility (overview); global and local
 //! error against dt (convergence); error against force evaluations and
-//! wall time (work-precision).
+//! wall time (work-precision). The measurements are `crate::experiments`.
 
 mod figure;
+mod readings;
 mod samples;
-mod sweeps;
+mod sweep_figure;
+mod tracks;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
-use crate::integrators::experiments::{distance, PhaseLoop};
-use crate::integrators::{build, Counted, Integrator, SchemeInfo};
+use crate::choice_enum;
+use crate::experiments::sweep::{Kind, Sweep};
+use crate::integrators::catalogue::options;
+use crate::integrators::Scheme;
 use crate::problems::*;
 use crate::render::Figure;
+use crate::work::slice;
 use samples::Samples;
-use sweeps::Sweeps;
+use tracks::Track;
 
-const SCHEMES: &[(&str, &str)] = &[
-    ("euler", "explicit Euler"),
-    ("implicit_euler", "implicit Euler"),
-    ("trapezoidal", "trapezoidal"),
-    ("ab2", "Adams-Bashforth 2"),
-    ("ab3", "Adams-Bashforth 3"),
-    ("two_step_leapfrog", "two-step leapfrog"),
-    ("leapfrog", "leapfrog (staggered)"),
-    ("stormer_verlet", "Stormer-Verlet"),
-    ("velocity_verlet", "velocity Verlet"),
-    ("position_verlet", "position Verlet"),
-    ("velocity_corrected_verlet", "velocity-corrected Verlet"),
-    ("rk4", "RK4 (4N)"),
-    ("williamson_rk3", "Williamson RK3 (2N)"),
-    ("respa", "r-RESPA"),
-];
+choice_enum! {
+    /// The test problems, each with what makes it hard.
+    pub enum ProblemChoice {
+        Oscillator = ("oscillator", "harmonic oscillator (exact)"),
+        Pendulum = ("pendulum", "pendulum near the separatrix"),
+        Kepler = ("kepler", "Kepler orbit (exact)"),
+        LjDimer = ("lj_dimer", "Lennard-Jones dimer"),
+        Damped = ("damped", "damped oscillator (exact)"),
+        Stiff = ("stiff", "stiff damped pair (exact)"),
+    }
+}
 
-const PROBLEMS: &[(&str, &str)] = &[
-    ("oscillator", "harmonic oscillator (exact)"),
-    ("pendulum", "pendulum near the separatrix"),
-    ("kepler", "Kepler orbit (exact)"),
-    ("lj_dimer", "Lennard-Jones dimer"),
-    ("damped", "damped oscillator (exact)"),
-    ("stiff", "stiff damped pair (exact)"),
-];
+choice_enum! {
+    /// What the figure shows.
+    pub enum View {
+        Overview = ("overview", "portrait, energy, area, reversibility"),
+        Convergence = ("convergence", "error against dt"),
+        WorkPrecision = ("work-precision", "error against work"),
+    }
+}
 
-const VIEWS: &[(&str, &str)] = &[
-    ("overview", "portrait, energy, area, reversibility"),
-    ("convergence", "error against dt"),
-    ("work-precision", "error against work"),
-];
+const SCHEME_OPTIONS: [(&str, &str); 16] = options(Scheme::ALL);
 
 static PARAMS: [ParamSpec; 11] = [
-    ParamSpec::set("scheme", "schemes", "euler,velocity_verlet,rk4", SCHEMES)
-        .help("Schemes run side by side."),
-    ParamSpec::choice("problem", "problem", "kepler", PROBLEMS)
+    ParamSpec::set(
+        "scheme",
+        "schemes",
+        "euler,velocity_verlet,rk4",
+        &SCHEME_OPTIONS,
+    )
+    .aliases(&[("leapfrog", "staggered_leapfrog")])
+    .help("Schemes run side by side."),
+    ParamSpec::choice("problem", "problem", "kepler", &ProblemChoice::OPTIONS)
         .help("What is integrated, and what makes it hard."),
-    ParamSpec::choice("view", "view", "overview", VIEWS).help("Which measurements are drawn."),
+    ParamSpec::choice("view", "view", "overview", &View::OPTIONS)
+        .help("Which measurements are drawn."),
     ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 1.0)
         .log()
         .unit("time")
@@ -90,8 +93,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "integrators",
     title: "Time integrators",
     lesson: "Order, energy drift, reversibility, phase-space area, storage and cost against error of every scheme in the notes.",
-    try_this: "",
-    units: "",
+    try_this: "Press Play and watch explicit Euler spiral off the Kepler orbit while velocity Verlet's energy error stays bounded. Then pick the convergence view: each scheme's error falls with dt at the slope of its order.",
+    units: "Each problem in its own natural units: unit masses; Kepler GM = 1 with semi-major axis 1 (period 2π); the dimer in Lennard-Jones ε and σ. Errors are Euclidean distances in the state (x, v).",
     notes: "ch.1 sec.2-4, 6.1, 7.1-7.2",
     params: &PARAMS,
     thumbnail: (600, 0),
@@ -100,136 +103,102 @@ pub const SPEC: SceneSpec = SceneSpec {
     build: |p| Box::new(Integrators::new(p)),
 };
 
-/// Members of the loop of initial conditions carried for the area view.
-const LOOP_POINTS: usize = 64;
-/// Its radius, relative to the size of the initial state. The flow shears
-/// the loop into a filament: a large loop then feels the nonlinearity, and
-/// chords across the curved filament lose area; a tiny loop's width
-/// eventually reaches round-off. Measured at 1e-6 on Kepler (e = 0.5,
-/// dt = 0.01): area-preserving schemes stay within 1.5e-5 of 1 for 8 orbits
-/// and within 1e-3 for 30, every scheme alike; on the oscillator, 1e-10.
-const LOOP_RADIUS: f64 = 1e-6;
-/// A state beyond this size counts as blown up.
-const BLOW_UP: f64 = 1e100;
-
 /// The problem named by the parameters.
 pub fn problem_from(p: &Params) -> Box<dyn TestProblem> {
-    match p.choice("problem") {
-        "oscillator" => Box::new(Oscillator { omega: 1.0 }),
-        "pendulum" => Box::new(Pendulum {
+    match p.pick::<ProblemChoice>("problem") {
+        ProblemChoice::Oscillator => Box::new(Oscillator { omega: 1.0 }),
+        ProblemChoice::Pendulum => Box::new(Pendulum {
             amplitude: p.number("amplitude"),
         }),
-        "lj_dimer" => Box::new(LjDimer {
+        ProblemChoice::Kepler => Box::new(Kepler {
+            eccentricity: p.number("eccentricity"),
+        }),
+        ProblemChoice::LjDimer => Box::new(LjDimer {
             energy: p.number("energy"),
         }),
-        "damped" => Box::new(DampedOscillator {
+        ProblemChoice::Damped => Box::new(DampedOscillator {
             omega: 1.0,
             gamma: p.number("damping"),
         }),
-        "stiff" => Box::new(StiffPair {
+        ProblemChoice::Stiff => Box::new(StiffPair {
             stiffness: p.number("stiffness"),
-        }),
-        _ => Box::new(Kepler {
-            eccentricity: p.number("eccentricity"),
         }),
     }
 }
 
-/// One scheme running on the problem.
-struct Track {
-    info: &'static SchemeInfo,
-    integrator: Box<dyn Integrator>,
-    area: Option<PhaseLoop>,
-    forces: u64,
-}
-
 pub struct Integrators {
-    problem: Box<dyn TestProblem>,
+    problem: ProblemChoice,
     tracks: Vec<Track>,
-    view: String,
+    view: View,
     dt: f64,
     e0: f64,
     steps: u64,
     /// Sampled (t, energy error, portrait x, portrait y, area ratio) per track.
     samples: Samples,
-    sweeps: Sweeps,
+    /// The view's background sweep; it owns the problem the tracks run on.
+    sweep: Sweep,
 }
 
 impl Integrators {
     pub fn new(p: &Params) -> Self {
-        let problem = problem_from(p);
-        let (x0, v0) = problem.initial();
+        let view = p.pick::<View>("view");
+        let schemes = p.picks::<Scheme>("scheme");
         let dt = p.number("dt");
         let substeps = p.number("substeps") as u32;
-        let view = p.choice("view").to_string();
-        let size = x0
-            .iter()
-            .chain(&v0)
-            .fold(0.0_f64, |m, y| m.max(y.abs()))
-            .max(1.0);
-        let tracks: Vec<Track> = p
-            .set("scheme")
-            .iter()
-            .filter_map(|name| {
-                let info = crate::integrators::info(name)?;
-                let mut integrator = build(name, substeps)?;
-                // A start that fails (Newton at t = 0) shows up at the first step.
-                let _ = integrator.start(problem.as_ref(), &x0, &v0, dt);
-                let make = || build(name, substeps).expect("a known scheme");
-                let area = (view == "overview")
-                    .then(|| {
-                        PhaseLoop::new(problem.as_ref(), &make, dt, LOOP_POINTS, LOOP_RADIUS * size)
-                            .ok()
-                    })
-                    .flatten();
-                Some(Track {
-                    info,
-                    integrator,
-                    area,
-                    forces: 0,
-                })
-            })
-            .collect();
-        let sweeps = Sweeps::plan(
-            &view,
-            &tracks.iter().map(|t| t.info).collect::<Vec<_>>(),
-            p,
-            problem.period(),
-            dt,
-            substeps,
+        let kind = match view {
+            View::Overview => Kind::Reversibility,
+            View::Convergence => Kind::Convergence,
+            View::WorkPrecision => Kind::WorkPrecision,
+        };
+        let sweep = Sweep::new(
+            kind,
+            problem_from(p),
+            &schemes,
+            (dt, p.number("t_final"), substeps),
         );
+        let problem = sweep.problem();
+        let tracks: Vec<Track> = schemes
+            .iter()
+            .map(|&s| Track::new(s, problem, dt, substeps, view == View::Overview))
+            .collect();
+        let (x0, v0) = problem.initial();
         let mut scene = Integrators {
+            problem: p.pick("problem"),
             e0: problem.energy(&x0, &v0),
-            problem,
-            samples: Samples::new(tracks.len()),
+            samples: Samples::new(),
             tracks,
             view,
             dt,
             steps: 0,
-            sweeps,
+            sweep,
         };
         scene.sample();
         scene
     }
 
+    fn problem(&self) -> &dyn TestProblem {
+        self.sweep.problem()
+    }
+
+    fn t(&self) -> f64 {
+        self.steps as f64 * self.dt
+    }
+
     fn energy_error(&self, t: f64, x: &[f64], v: &[f64]) -> f64 {
-        let want = self
-            .problem
-            .exact(t)
-            .map_or(self.e0, |(xe, ve)| self.problem.energy(&xe, &ve));
-        (self.problem.energy(x, v) - want).abs() / self.e0.abs().max(1e-300)
+        let p = self.problem();
+        let want = p.exact(t).map_or(self.e0, |(xe, ve)| p.energy(&xe, &ve));
+        (p.energy(x, v) - want).abs() / self.e0.abs().max(1e-300)
     }
 
     fn sample(&mut self) {
-        let t = self.steps as f64 * self.dt;
+        let t = self.t();
         let rows: Vec<[f64; 4]> = self
             .tracks
             .iter()
             .map(|tr| {
                 let (_, x, v) = tr.integrator.state();
-                let (px, py) = self.problem.portrait(x, v);
-                let area = tr.area.as_ref().map_or(f64::NAN, PhaseLoop::ratio);
-                [self.energy_error(t, x, v), px, py, area]
+                let (px, py) = self.problem().portrait(x, v);
+                [self.energy_error(t, x, v), px, py, tr.area_ratio()]
             })
             .collect();
         self.samples.push(self.steps, t, rows);
@@ -238,28 +207,12 @@ impl Integrators {
 
 impl Scene for Integrators {
     fn step(&mut self) -> Result<(), String> {
-        let p = self.problem.as_ref();
+        let (p, dt, t) = (self.sweep.problem(), self.dt, self.t() + self.dt);
+        // Every track steps, so the samples stay aligned; the first failure is reported.
         let mut failure = None;
         for tr in &mut self.tracks {
-            let counted = Counted::new(p);
-            let result = tr.integrator.step(&counted);
-            tr.forces += counted.forces();
-            if let Some(l) = tr.area.as_mut() {
-                if l.step(p).is_err() {
-                    tr.area = None;
-                }
-            }
-            let (_, x, v) = tr.integrator.state();
-            let size = x.iter().chain(v).fold(0.0_f64, |m, y| m.max(y.abs()));
-            let why = match result {
-                Err(e) => Some(e.to_string()),
-                Ok(()) if !size.is_finite() || size >= BLOW_UP => {
-                    Some(format!("|state| = {size:.3e} blew up"))
-                }
-                Ok(()) => None,
-            };
-            if let Some(why) = why {
-                failure.get_or_insert(format!("{}: {why}", tr.info.label));
+            if let Err(why) = tr.step(p, dt, t) {
+                failure.get_or_insert(why);
             }
         }
         self.steps += 1;
@@ -270,79 +223,83 @@ impl Scene for Integrators {
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        self.sweeps.work(self.problem.as_ref(), clock, budget_ms)
+        slice(&mut self.sweep, clock, budget_ms)
+    }
+
+    fn work_label(&self) -> &'static str {
+        match self.view {
+            View::Overview => "running the reversibility sweep",
+            View::Convergence => "computing errors against dt",
+            View::WorkPrecision => "timing runs for error against work",
+        }
     }
 
     fn observables(&self) -> Vec<Observable> {
-        let t = self.steps as f64 * self.dt;
-        let mut out = vec![Observable::legacy("t", "time t", t)];
-        let exact = self.problem.exact(t);
-        for (i, tr) in self.tracks.iter().enumerate() {
-            let (n, l) = (tr.info.name, tr.info.label);
-            let (_, x, v) = tr.integrator.state();
-            out.push(Observable::legacy(
-                format!("energy_error_{n}"),
-                format!("{l}: |ΔE|/|E0|"),
-                self.energy_error(t, x, v),
-            ));
-            if let Some((xe, ve)) = &exact {
-                out.push(Observable::legacy(
-                    format!("error_{n}"),
-                    format!("{l}: error against the exact solution"),
-                    distance(x, v, xe, ve),
-                ));
-            }
-            if let Some(a) = &tr.area {
-                out.push(Observable::legacy(
-                    format!("area_ratio_{n}"),
-                    format!("{l}: phase-space area ratio"),
-                    a.ratio(),
-                ));
-            }
-            let per_step = if self.steps > 0 {
-                tr.forces as f64 / self.steps as f64
-            } else {
-                f64::NAN
-            };
-            out.push(Observable::legacy(
-                format!("forces_per_step_{n}"),
-                format!("{l}: force evaluations per step"),
-                per_step,
-            ));
-            out.push(Observable::legacy(
-                format!("order_{n}"),
-                format!("{l}: declared order"),
-                tr.info.order as f64,
-            ));
-            out.push(Observable::legacy(
-                format!("storage_{n}"),
-                format!("{l}: storage, words per dof"),
-                tr.info.storage,
-            ));
-            for (name, label, value) in self.sweeps.observables(i) {
-                out.push(Observable::legacy(
-                    format!("{name}_{n}"),
-                    format!("{l}: {label}"),
-                    value,
-                ));
-            }
-        }
-        out.push(Observable::legacy(
-            "sweep_progress",
-            "sweep progress",
-            self.sweeps.progress(),
-        ));
-        out
+        readings::all(self)
     }
 
     fn series(&self) -> Vec<Series> {
-        let names: Vec<&str> = self.tracks.iter().map(|t| t.info.name).collect();
+        let names: Vec<&str> = self.tracks.iter().map(|t| t.scheme.name()).collect();
         let mut out = self.samples.series(&names);
-        out.extend(self.sweeps.series(&names));
+        out.extend(readings::sweep_series(&self.sweep, &names));
         out
     }
 
     fn figure(&self) -> Figure {
         figure::build(self)
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        let only = |c: ProblemChoice| self.problem != c;
+        for (name, problem, why) in [
+            (
+                "eccentricity",
+                ProblemChoice::Kepler,
+                "only the Kepler problem has an eccentricity",
+            ),
+            (
+                "amplitude",
+                ProblemChoice::Pendulum,
+                "only the pendulum has an amplitude",
+            ),
+            (
+                "energy",
+                ProblemChoice::LjDimer,
+                "only the Lennard-Jones dimer takes an energy",
+            ),
+            (
+                "damping",
+                ProblemChoice::Damped,
+                "only the damped oscillator is damped",
+            ),
+            (
+                "stiffness",
+                ProblemChoice::Stiff,
+                "only the stiff pair has a bond stiffness",
+            ),
+        ] {
+            if only(problem) {
+                out.push((name, why));
+            }
+        }
+        if !self.tracks.iter().any(|t| t.scheme == Scheme::Respa) {
+            out.push(("substeps", "only r-RESPA takes substeps"));
+        }
+        if self.view == View::Overview {
+            out.push((
+                "t_final",
+                "only the convergence and work-precision sweeps use it",
+            ));
+        } else {
+            out.push(("dt", "the sweeps of this view choose their own dt"));
+        }
+        out
+    }
+
+    fn still(&self) -> Option<&'static str> {
+        (self.view != View::Overview).then_some(
+            "this view shows sweeps over dt, computed in the background; stepping does not change them (the overview view shows the runs)",
+        )
     }
 }

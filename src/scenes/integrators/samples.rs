@@ -11,15 +11,13 @@ pub struct Samples {
     stride: u64,
     /// (t, per track [energy error, portrait x, portrait y, area ratio]).
     pub rows: Vec<(f64, Vec<[f64; 4]>)>,
-    tracks: usize,
 }
 
 impl Samples {
-    pub fn new(tracks: usize) -> Self {
+    pub fn new() -> Self {
         Samples {
             stride: 1,
             rows: Vec::new(),
-            tracks,
         }
     }
 
@@ -49,27 +47,12 @@ impl Samples {
     }
 
     pub fn series(&self, names: &[&str]) -> Vec<Series> {
-        let table = |name: &str, cols: &[(usize, &str)]| {
-            let mut columns = vec!["t".to_string()];
-            for n in names {
-                columns.extend(cols.iter().map(|(_, c)| format!("{n}_{c}")));
-            }
-            let rows = self
-                .rows
-                .iter()
-                .map(|(t, r)| {
-                    let mut row = vec![*t];
-                    for track in r.iter().take(self.tracks) {
-                        row.extend(cols.iter().map(|(k, _)| track[*k]));
-                    }
-                    row
-                })
-                .collect();
-            Series {
-                name: name.into(),
-                columns,
-                rows,
-            }
+        let t: Vec<f64> = self.rows.iter().map(|(t, _)| *t).collect();
+        let table = |name: &str, fields: &[(usize, &str)]| {
+            let columns: Vec<&str> = fields.iter().map(|(_, c)| *c).collect();
+            Series::wide(name, &[("t", &t)], names, &columns, |g, row, f| {
+                self.rows[row].1[g][fields[f].0]
+            })
         };
         vec![
             table("energy", &[(0, "energy_error")]),

@@ -51,7 +51,7 @@ fn z_plane(s: &Stability) -> Panel {
     let w = window_for(z);
     let mut items = Vec::new();
     for (i, t) in s.tracks.iter().enumerate() {
-        let runs = geometry::region(t.scheme, w);
+        let runs = geometry::region(t.scheme, &t.cp, w);
         items.push(Item::Rects {
             rects: runs.iter().map(|r| [r.x0, r.y0, r.x1, r.y1]).collect(),
             color: Rgba::palette(i).with_alpha(0.18),
@@ -62,12 +62,12 @@ fn z_plane(s: &Stability) -> Panel {
     for (i, t) in s.tracks.iter().enumerate() {
         // A region without area (leapfrog's segment of the imaginary axis)
         // is its locus: draw that one bold.
-        let width = if geometry::region(t.scheme, w).is_empty() {
+        let width = if geometry::region(t.scheme, &t.cp, w).is_empty() {
             5
         } else {
             2
         };
-        for b in &geometry::of(t.scheme).locus {
+        for b in &geometry::of(t.scheme, &t.cp).locus {
             items.push(Item::Line {
                 points: branch_points(b),
                 color: Rgba::palette(i),

@@ -6,7 +6,7 @@
 use crate::stability::axes::{imaginary_axis_extent, real_axis_intercept};
 use crate::stability::locus::{boundary_locus, Branch};
 use crate::stability::region::{stable_runs, Window};
-use crate::stability::Scheme;
+use crate::stability::{CharPoly, Scheme};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
@@ -21,26 +21,22 @@ pub struct Geometry {
     pub imag_extent: Option<f64>,
 }
 
-pub fn of(s: Scheme) -> &'static Geometry {
+/// The geometry of scheme `s`, whose polynomial is `cp`.
+pub fn of(s: Scheme, cp: &CharPoly) -> &'static Geometry {
     static CACHE: [OnceLock<Geometry>; Scheme::ALL.len()] =
         [const { OnceLock::new() }; Scheme::ALL.len()];
-    let i = Scheme::ALL
-        .iter()
-        .position(|&x| x == s)
-        .expect("every scheme is in ALL");
-    CACHE[i].get_or_init(|| {
-        let cp = s.characteristic();
-        let locus = boundary_locus(&cp, LOCUS_SAMPLES);
+    CACHE[s as usize].get_or_init(|| {
+        let locus = boundary_locus(cp, LOCUS_SAMPLES);
         Geometry {
-            real_intercept: real_axis_intercept(&cp, &locus),
-            imag_extent: imaginary_axis_extent(&cp, &locus),
+            real_intercept: real_axis_intercept(cp, &locus),
+            imag_extent: imaginary_axis_extent(cp, &locus),
             locus,
         }
     })
 }
 
-/// The stable cells of `s` over `w`, as merged runs.
-pub fn region(s: Scheme, w: Window) -> Arc<Vec<Window>> {
+/// The stable cells of scheme `s` (polynomial `cp`) over `w`, as merged runs.
+pub fn region(s: Scheme, cp: &CharPoly, w: Window) -> Arc<Vec<Window>> {
     type Key = (Scheme, [u64; 4]);
     static CACHE: OnceLock<Mutex<HashMap<Key, Arc<Vec<Window>>>>> = OnceLock::new();
     let key = (s, [w.x0, w.x1, w.y0, w.y1].map(f64::to_bits));
@@ -54,12 +50,7 @@ pub fn region(s: Scheme, w: Window) -> Arc<Vec<Window>> {
     if cache.len() > 64 {
         cache.clear();
     }
-    let runs = Arc::new(stable_runs(
-        &s.characteristic(),
-        w,
-        REGION_CELLS,
-        REGION_CELLS,
-    ));
+    let runs = Arc::new(stable_runs(cp, w, REGION_CELLS, REGION_CELLS));
     cache.insert(key, runs.clone());
     runs
 }

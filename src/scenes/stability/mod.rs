@@ -6,6 +6,7 @@ mod figure;
 mod geometry;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::integrators::catalogue::options;
 use crate::numerics::Complex;
 use crate::render::Figure;
 use crate::stability::model_problem::{exact, Trajectory};
@@ -13,24 +14,15 @@ use crate::stability::oscillator::{
     eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius,
 };
 use crate::stability::region::{is_stable, max_root_modulus};
-use crate::stability::{CharPoly, Scheme};
+use crate::stability::{characteristic, CharPoly, Scheme, SCHEMES};
 use std::collections::VecDeque;
 
-const SCHEMES: &[(&str, &str)] = &[
-    ("euler", "explicit Euler"),
-    ("implicit_euler", "implicit Euler"),
-    ("trapezoidal", "trapezoidal"),
-    ("ab2", "Adams-Bashforth 2"),
-    ("ab3", "Adams-Bashforth 3"),
-    ("leapfrog", "two-step leapfrog"),
-    ("rk2", "RK2 (Heun)"),
-    ("rk3", "RK3 (Kutta)"),
-    ("rk4", "RK4 (classical)"),
-    ("williamson_rk3", "Williamson RK3 (2N)"),
-];
+/// The schemes whose regions are drawn: every one with a model form.
+const SCHEME_OPTIONS: [(&str, &str); SCHEMES.len()] = options(SCHEMES);
 
 static PARAMS: [ParamSpec; 5] = [
-    ParamSpec::set("scheme", "schemes", "euler,ab2,rk4", SCHEMES)
+    ParamSpec::set("scheme", "schemes", "euler,ab2,rk4", &SCHEME_OPTIONS)
+        .aliases(&[("leapfrog", "two_step_leapfrog")])
         .help("Schemes whose stability regions and trajectories are shown."),
     ParamSpec::number("alpha_re", "Re alpha", "-1", -20.0, 20.0)
         .unit("1/time")
@@ -50,7 +42,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "stability",
     title: "Stability regions",
     lesson: "Where z = alpha dt must lie for a scheme not to blow up, and why leapfrog needs Omega dt <= 2.",
-    try_this: "",
+    try_this: "Drag the black point z = αδt out of a shaded region, or raise δt, and press Play: that scheme's |x_n| leaves the exact line and grows without bound. Then move Ω δt past 2 and watch the Verlet eigenvalues leave the unit circle.",
     units: "",
     notes: "ch.1 sec.5",
     params: &PARAMS,
@@ -84,19 +76,18 @@ impl Stability {
         let dt = p.number("dt");
         let z = alpha.scale(dt);
         let tracks = p
-            .set("scheme")
-            .iter()
-            .filter_map(|name| Scheme::from_name(name))
-            .map(|scheme| {
-                let cp = scheme.characteristic();
+            .picks::<Scheme>("scheme")
+            .into_iter()
+            .filter_map(|scheme| {
+                let cp = characteristic(scheme)?;
                 let trajectory = Trajectory::new(&cp, z);
                 let history = VecDeque::from([(0, trajectory.current())]);
-                Track {
+                Some(Track {
                     scheme,
                     cp,
                     trajectory,
                     history,
-                }
+                })
             })
             .collect();
         Stability {
@@ -141,59 +132,18 @@ impl Scene for Stability {
     fn observables(&self) -> Vec<Observable> {
         let z = self.z();
         let mut out = vec![
-            Observable::legacy("z_re", "Re z", z.re),
-            Observable::legacy("z_im", "Im z", z.im),
+            Observable::count("z_re", "Re z", z.re),
+            Observable::count("z_im", "Im z", z.im),
         ];
         for t in &self.tracks {
-            let (n, l) = (t.scheme.name(), t.scheme.label());
-            let g = geometry::of(t.scheme);
-            out.push(Observable::legacy(
-                format!("amplification_{n}"),
-                format!("{l}: |R(z)| (max |zeta|)"),
-                max_root_modulus(&t.cp, z),
-            ));
-            out.push(Observable::legacy(
-                format!("stable_{n}"),
-                format!("{l}: stable (1) or not (0)"),
-                is_stable(&t.cp, z) as u8 as f64,
-            ));
-            out.push(Observable::legacy(
-                format!("real_intercept_{n}"),
-                format!("{l}: real-axis intercept"),
-                g.real_intercept.unwrap_or(f64::NEG_INFINITY),
-            ));
-            out.push(Observable::legacy(
-                format!("imag_extent_{n}"),
-                format!("{l}: imaginary-axis extent"),
-                g.imag_extent.unwrap_or(f64::INFINITY),
-            ));
+            out.extend(scheme_readings(t, z));
         }
-        let [l1, l2] = eigenvalues(leapfrog_amplification_matrix(self.omega_dt, 1.0));
-        out.extend([
-            Observable::legacy(
-                "spectral_radius",
-                "Verlet spectral radius max |lambda|",
-                spectral_radius(self.omega_dt),
-            ),
-            Observable::legacy(
-                "frequency_ratio",
-                "numerical frequency w / Omega",
-                frequency_ratio(self.omega_dt).unwrap_or(f64::NAN),
-            ),
-            Observable::legacy("lambda1_re", "lambda1 re", l1.re),
-            Observable::legacy("lambda1_im", "lambda1 im", l1.im),
-            Observable::legacy("lambda2_re", "lambda2 re", l2.re),
-            Observable::legacy("lambda2_im", "lambda2 im", l2.im),
-        ]);
+        out.extend(oscillator_readings(self.omega_dt));
         out
     }
 
     fn series(&self) -> Vec<Series> {
-        let mut out: Vec<Series> = self
-            .tracks
-            .iter()
-            .map(|t| boundary_series(t.scheme))
-            .collect();
+        let mut out: Vec<Series> = self.tracks.iter().map(boundary_series).collect();
         out.push(self.trajectory_series());
         out.push(eigenvalue_series());
         out
@@ -217,39 +167,94 @@ impl Scene for Stability {
 
 impl Stability {
     fn trajectory_series(&self) -> Series {
-        let mut columns = vec![
-            "n".to_string(),
-            "t".into(),
-            "exact_re".into(),
-            "exact_im".into(),
-        ];
-        for t in &self.tracks {
-            columns.push(format!("{}_re", t.scheme.name()));
-            columns.push(format!("{}_im", t.scheme.name()));
-        }
-        let len = self.tracks.first().map_or(0, |t| t.history.len());
-        let rows = (0..len)
-            .map(|i| {
-                let n = self.tracks[0].history[i].0;
-                let e = exact(self.z(), n);
-                let mut row = vec![n as f64, n as f64 * self.dt, e.re, e.im];
-                for t in &self.tracks {
-                    let x = t.history[i].1;
-                    row.extend([x.re, x.im]);
-                }
-                row
-            })
-            .collect();
-        Series {
-            name: "trajectory".into(),
-            columns,
-            rows,
-        }
+        let history: Vec<u64> = self
+            .tracks
+            .first()
+            .map_or(Vec::new(), |t| t.history.iter().map(|h| h.0).collect());
+        let n: Vec<f64> = history.iter().map(|&n| n as f64).collect();
+        let t: Vec<f64> = n.iter().map(|n| n * self.dt).collect();
+        let exact: Vec<Complex> = history.iter().map(|&k| exact(self.z(), k)).collect();
+        let mut groups = vec!["exact"];
+        groups.extend(self.tracks.iter().map(|t| t.scheme.name()));
+        Series::wide(
+            "trajectory",
+            &[("n", &n), ("t", &t)],
+            &groups,
+            &["re", "im"],
+            |g, row, f| {
+                let x = match g {
+                    0 => exact[row],
+                    _ => self.tracks[g - 1].history[row].1,
+                };
+                [x.re, x.im][f]
+            },
+        )
     }
 }
 
-fn boundary_series(scheme: Scheme) -> Series {
-    let rows = geometry::of(scheme)
+/// A scheme's readings at z: its amplification, whether z is stable, and
+/// where its region meets the axes.
+fn scheme_readings(t: &Track, z: Complex) -> Vec<Observable> {
+    let (n, l) = (t.scheme.name(), t.scheme.label());
+    let g = geometry::of(t.scheme, &t.cp);
+    vec![
+        Observable::count(
+            format!("amplification_{n}"),
+            format!("{l}: |R(z)| (max |ζ|)"),
+            max_root_modulus(&t.cp, z),
+        ),
+        Observable::flag(
+            format!("stable_{n}"),
+            format!("{l}: z inside the region"),
+            is_stable(&t.cp, z),
+        ),
+        Observable::maybe(
+            format!("real_intercept_{n}"),
+            format!("{l}: real-axis intercept"),
+            g.real_intercept,
+            "",
+            "none: the whole negative real axis is stable",
+        ),
+        Observable::maybe(
+            format!("imag_extent_{n}"),
+            format!("{l}: imaginary-axis extent"),
+            g.imag_extent,
+            "",
+            "none: the whole imaginary axis is stable",
+        ),
+    ]
+}
+
+/// The oscillator's G under leapfrog/Verlet at Omega dt (notes sec.5.2).
+fn oscillator_readings(omega_dt: f64) -> Vec<Observable> {
+    let [l1, l2] = eigenvalues(leapfrog_amplification_matrix(omega_dt, 1.0));
+    let why = if omega_dt > 2.0 {
+        "none: past Ω δt = 2 the scheme does not oscillate, it blows up"
+    } else {
+        "none at Ω δt = 0: no step is taken"
+    };
+    vec![
+        Observable::count(
+            "spectral_radius",
+            "Verlet spectral radius max |λ|",
+            spectral_radius(omega_dt),
+        ),
+        Observable::maybe(
+            "frequency_ratio",
+            "numerical frequency ω / Ω",
+            frequency_ratio(omega_dt),
+            "",
+            why,
+        ),
+        Observable::count("lambda1_re", "λ1 real part", l1.re),
+        Observable::count("lambda1_im", "λ1 imaginary part", l1.im),
+        Observable::count("lambda2_re", "λ2 real part", l2.re),
+        Observable::count("lambda2_im", "λ2 imaginary part", l2.im),
+    ]
+}
+
+fn boundary_series(t: &Track) -> Series {
+    let rows = geometry::of(t.scheme, &t.cp)
         .locus
         .iter()
         .enumerate()
@@ -260,11 +265,11 @@ fn boundary_series(scheme: Scheme) -> Series {
                 .map(move |(th, z)| vec![b as f64, *th, z.re, z.im])
         })
         .collect();
-    Series {
-        name: format!("boundary_{}", scheme.name()),
-        columns: vec!["branch".into(), "theta".into(), "re".into(), "im".into()],
+    Series::new(
+        format!("boundary_{}", t.scheme.name()),
+        &["branch", "theta", "re", "im"],
         rows,
-    }
+    )
 }
 
 /// The eigenvalues of G as Omega dt sweeps [0, 3].
@@ -276,17 +281,15 @@ fn eigenvalue_series() -> Series {
             vec![w, a.re, a.im, b.re, b.im]
         })
         .collect();
-    Series {
-        name: "eigenvalues".into(),
-        columns: [
+    Series::new(
+        "eigenvalues",
+        &[
             "omega_dt",
             "lambda1_re",
             "lambda1_im",
             "lambda2_re",
             "lambda2_im",
-        ]
-        .map(String::from)
-        .to_vec(),
+        ],
         rows,
-    }
+    )
 }

@@ -1,9 +1,8 @@
-//! The measurements the integrators scene shows and the tests assert:
-//! global error at a final time, local (one-step) error, energy error,
-//! reversibility, phase-space area and work against precision.
+//! One run of a scheme on a test problem, measured: the global error at a
+//! final time, the local (one-step) error, the energy error, the
+//! reversibility, and a point of a work-precision diagram.
 
-use super::problem::Counted;
-use super::scheme::{Integrator, StepError};
+use crate::integrators::{Counted, Integrator, StepError};
 use crate::problems::TestProblem;
 
 /// |a - b| over the whole state (x and v), Euclidean.
@@ -28,14 +27,18 @@ pub fn run(
     Ok((x.to_vec(), v.to_vec()))
 }
 
+/// A state (x, v).
+pub type State = (Vec<f64>, Vec<f64>);
+
 /// The reference state at time t: exact where known, otherwise classical
-/// RK4 with `steps` steps (stated in the scene where it is used).
-pub fn reference(p: &dyn TestProblem, t: f64, steps: u64) -> (Vec<f64>, Vec<f64>) {
+/// RK4 with `steps` steps (stated in the scene where it is used); an error
+/// if that run fails (a parameter set that drives RK4 to blow up).
+pub fn reference(p: &dyn TestProblem, t: f64, steps: u64) -> Result<State, StepError> {
     if let Some(e) = p.exact(t) {
-        return e;
+        return Ok(e);
     }
-    let mut rk4 = super::explicit::ClassicalRk4::default();
-    run(p, &mut rk4, t / steps as f64, steps).expect("the reference run stays finite")
+    let mut rk4 = crate::integrators::explicit::ClassicalRk4::default();
+    run(p, &mut rk4, t / steps as f64, steps)
 }
 
 /// Steps of the RK4 reference for problems without an exact solution.
@@ -47,7 +50,7 @@ pub fn global_error(
     scheme: &mut dyn Integrator,
     steps: u64,
     t_final: f64,
-    reference: &(Vec<f64>, Vec<f64>),
+    reference: &State,
 ) -> Result<f64, StepError> {
     let (x, v) = run(p, scheme, t_final / steps as f64, steps)?;
     Ok(distance(&x, &v, &reference.0, &reference.1))
@@ -60,17 +63,17 @@ pub fn local_error(
     dt: f64,
 ) -> Result<f64, StepError> {
     let (x, v) = run(p, scheme, dt, 1)?;
-    let (xe, ve) = reference(p, dt, 64);
+    let (xe, ve) = reference(p, dt, 64)?;
     Ok(distance(&x, &v, &xe, &ve))
 }
 
 /// The local error of the Stormer position form
 /// x^{n+1} = 2x^n - x^{n-1} + dt^2 a(x^n), applied to exact x^n = x(dt) and
 /// x^{n-1} = x(0) (notes sec.4.3: O(dt^4), the "fourth order" of positions).
-pub fn stormer_position_local_error(p: &dyn TestProblem, dt: f64) -> f64 {
-    let (x0, _) = reference(p, 0.0, 64);
-    let (x1, v1) = reference(p, dt, 64);
-    let (x2, _) = reference(p, 2.0 * dt, 128);
+pub fn stormer_position_local_error(p: &dyn TestProblem, dt: f64) -> Result<f64, StepError> {
+    let (x0, _) = reference(p, 0.0, 64)?;
+    let (x1, v1) = reference(p, dt, 64)?;
+    let (x2, _) = reference(p, 2.0 * dt, 128)?;
     let mut a = vec![0.0; x1.len()];
     p.acceleration(&x1, &v1, dt, &mut a);
     let err: f64 = (0..x1.len())
@@ -79,7 +82,7 @@ pub fn stormer_position_local_error(p: &dyn TestProblem, dt: f64) -> f64 {
             (next - x2[i]) * (next - x2[i])
         })
         .sum();
-    libm::sqrt(err)
+    Ok(libm::sqrt(err))
 }
 
 /// Relative energy error |E - E_ref(t)| / |E_0| every `every` steps, where
@@ -132,76 +135,6 @@ pub fn reversibility(
     Ok(distance(xr, vr, &x0, &flipped))
 }
 
-/// A closed loop of initial conditions around the start, carried forward:
-/// its Poincare integral sum_i (area of the loop projected on (x_i, v_i))
-/// is preserved by symplectic maps (notes sec.7.2).
-pub struct PhaseLoop {
-    members: Vec<Box<dyn Integrator>>,
-    initial: f64,
-}
-
-impl PhaseLoop {
-    /// `points` members on a circle of `radius` in the (x_0, v_0) plane.
-    pub fn new(
-        p: &dyn TestProblem,
-        make: &dyn Fn() -> Box<dyn Integrator>,
-        dt: f64,
-        points: usize,
-        radius: f64,
-    ) -> Result<Self, StepError> {
-        let (x0, v0) = p.initial();
-        let mut members = Vec::with_capacity(points);
-        for k in 0..points {
-            let phi = 2.0 * std::f64::consts::PI * k as f64 / points as f64;
-            let (mut x, mut v) = (x0.clone(), v0.clone());
-            x[0] += radius * libm::cos(phi);
-            v[0] += radius * libm::sin(phi);
-            let mut m = make();
-            m.start(p, &x, &v, dt)?;
-            members.push(m);
-        }
-        let mut l = PhaseLoop {
-            members,
-            initial: 0.0,
-        };
-        l.initial = l.area();
-        Ok(l)
-    }
-
-    pub fn step(&mut self, p: &dyn TestProblem) -> Result<(), StepError> {
-        self.members.iter_mut().try_for_each(|m| m.step(p))
-    }
-
-    /// The summed projected area (shoelace formula per plane), with the
-    /// loop shifted to its first vertex: the area is ~radius^2 while the
-    /// coordinates are ~1, and unshifted the terms would cancel to noise.
-    pub fn area(&self) -> f64 {
-        let n = self.members.first().map_or(0, |m| m.state().1.len());
-        (0..n)
-            .map(|i| {
-                let origin = self
-                    .members
-                    .first()
-                    .map_or((0.0, 0.0), |m| (m.state().1[i], m.state().2[i]));
-                let pts: Vec<(f64, f64)> = self
-                    .members
-                    .iter()
-                    .map(|m| (m.state().1[i] - origin.0, m.state().2[i] - origin.1))
-                    .collect();
-                let k = pts.len();
-                0.5 * (0..k)
-                    .map(|j| pts[j].0 * pts[(j + 1) % k].1 - pts[(j + 1) % k].0 * pts[j].1)
-                    .sum::<f64>()
-            })
-            .sum()
-    }
-
-    /// Area now over area at the start.
-    pub fn ratio(&self) -> f64 {
-        self.area() / self.initial
-    }
-}
-
 /// One point of a work-precision diagram.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Work {
@@ -219,7 +152,7 @@ pub fn work_point(
     scheme: &mut dyn Integrator,
     steps: u64,
     t_final: f64,
-    reference: &(Vec<f64>, Vec<f64>),
+    reference: &State,
     clock: &dyn Fn() -> f64,
 ) -> Result<Work, StepError> {
     let counted = Counted::new(p);

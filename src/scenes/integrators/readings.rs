@@ -1,0 +1,140 @@
+//! The integrators scene's readouts and its sweep tables.
+
+use super::{Integrators, View};
+use crate::experiments::distance;
+use crate::experiments::sweep::{Kind, Sweep, REVERSAL_STEPS};
+use crate::integrators::Scheme;
+use crate::scenes::{Observable, Reading, Series};
+
+pub fn all(s: &Integrators) -> Vec<Observable> {
+    let t = s.t();
+    let mut out = vec![Observable::count("t", "time t", t)];
+    let exact = s.problem().exact(t);
+    for (i, tr) in s.tracks.iter().enumerate() {
+        let info = tr.scheme.info();
+        let (n, l) = (info.name, info.label);
+        let (_, x, v) = tr.integrator.state();
+        out.push(Observable::count(
+            format!("energy_error_{n}"),
+            format!("{l}: |ΔE|/|E0|"),
+            s.energy_error(t, x, v),
+        ));
+        if let Some((xe, ve)) = &exact {
+            out.push(Observable::count(
+                format!("error_{n}"),
+                format!("{l}: error against the exact solution"),
+                distance(x, v, xe, ve),
+            ));
+        }
+        if let Some(a) = &tr.area {
+            out.push(Observable::count(
+                format!("area_ratio_{n}"),
+                format!("{l}: phase-space area ratio"),
+                a.ratio(),
+            ));
+        }
+        out.push(Observable::maybe(
+            format!("forces_per_step_{n}"),
+            format!("{l}: force evaluations per step"),
+            (s.steps > 0).then(|| tr.forces as f64 / s.steps as f64),
+            "",
+            "none yet: press Step or Play",
+        ));
+        out.push(Observable::count(
+            format!("order_{n}"),
+            format!("{l}: declared order"),
+            info.order as f64,
+        ));
+        out.push(Observable::number(
+            format!("storage_{n}"),
+            format!("{l}: storage"),
+            info.storage,
+            "words per dof",
+        ));
+        if s.view == View::Convergence {
+            out.extend(fitted(&s.sweep, i, tr.scheme, l));
+        }
+    }
+    out.push(Observable::count(
+        "sweep_progress",
+        "sweep progress (fraction done)",
+        crate::work::Sliced::progress(&s.sweep),
+    ));
+    out
+}
+
+/// The orders fitted to a track's global and local errors, or why not.
+fn fitted(sweep: &Sweep, track: usize, scheme: Scheme, l: &str) -> Vec<Observable> {
+    let n = scheme.name();
+    let reading = |errors: &[f64]| -> Reading {
+        if !sweep.done() {
+            return Reading::Missing("not measured yet: the sweep is running".into());
+        }
+        match sweep.fitted(errors) {
+            Ok(order) => Reading::number(order, ""),
+            Err(why) => Reading::Missing(why),
+        }
+    };
+    let local = if has_local_error(scheme) {
+        reading(&sweep.local[track])
+    } else {
+        Reading::Missing(NO_LOCAL_ERROR.into())
+    };
+    vec![
+        Observable::new(
+            format!("fitted_order_{n}"),
+            format!("{l}: fitted global order"),
+            reading(&sweep.global[track]),
+        ),
+        Observable::new(
+            format!("fitted_local_order_{n}"),
+            format!("{l}: fitted local order"),
+            local,
+        ),
+    ]
+}
+
+/// Why a multistep scheme has no local error of its own.
+pub const NO_LOCAL_ERROR: &str = "none: a multistep scheme's first step is its starter's";
+
+/// False for the multistep schemes (their first step is a one-step starter).
+pub fn has_local_error(s: Scheme) -> bool {
+    !matches!(s, Scheme::Ab2 | Scheme::Ab3 | Scheme::TwoStepLeapfrog)
+}
+
+/// The three sweep tables (each empty of values where its view is not shown).
+pub fn sweep_series(sweep: &Sweep, names: &[&str]) -> Vec<Series> {
+    let ns: Vec<f64> = REVERSAL_STEPS.iter().map(|&n| n as f64).collect();
+    let dts = sweep.dts();
+    let rows = match sweep.kind {
+        Kind::Convergence => sweep.points_taken(),
+        _ => dts.len().min(crate::experiments::sweep::DT_POINTS),
+    };
+    let dts = &dts[..rows];
+    let work = |t: usize, k: usize, c: usize| {
+        sweep.work[t][k].map_or(f64::NAN, |w| [w.error, w.forces as f64, w.millis][c])
+    };
+    vec![
+        Series::wide(
+            "reversibility",
+            &[("n", &ns)],
+            names,
+            &["distance"],
+            |t, k, _| sweep.reversal[t][k],
+        ),
+        Series::wide(
+            "convergence",
+            &[("dt", dts)],
+            names,
+            &["global", "local"],
+            |t, k, c| [sweep.global[t][k], sweep.local[t][k]][c],
+        ),
+        Series::wide(
+            "work_precision",
+            &[("dt", dts)],
+            names,
+            &["error", "forces", "ms"],
+            work,
+        ),
+    ]
+}
