@@ -4,7 +4,7 @@
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use particle_lab::roundoff::oscillator::Scheme;
+use particle_lab::integrators::Scheme;
 use particle_lab::roundoff::ucurve::{analyse, dts, point};
 use particle_lab::roundoff::{
     Arithmetic, Binary, BinaryFormat, Decimal, DecimalArithmetic, Precision,
@@ -167,20 +167,21 @@ fn curve(scheme: Scheme, kahan: bool) -> Vec<(f64, f64)> {
     let p = Precision::Decimal(6);
     dts()
         .into_iter()
-        .map(|dt| (dt, point(p, scheme, kahan, dt, 1.0)))
+        .map(|dt| (dt, point(p, scheme, kahan, dt, 1.0).unwrap()))
         .collect()
 }
 
 #[test]
 fn the_u_curve_in_six_digits_has_both_branches_and_kahan_lowers_round_off() {
     let p = Precision::Decimal(6);
-    for scheme in [Scheme::Euler, Scheme::Leapfrog] {
+    for scheme in [Scheme::ExplicitEuler, Scheme::StaggeredLeapfrog] {
         let plain = curve(scheme, false);
-        let a = analyse(&plain, scheme.order(), p, 1.0);
+        let order = scheme.info().order;
+        let a = analyse(&plain, order, p, 1.0);
         println!("{}: {a:?}", scheme.name());
         // The truncation branch has the scheme's order.
         assert!(
-            (a.truncation_slope - scheme.order() as f64).abs() < 0.15,
+            (a.truncation_slope.unwrap() - order as f64).abs() < 0.15,
             "{}: {a:?}",
             scheme.name()
         );
@@ -188,7 +189,7 @@ fn the_u_curve_in_six_digits_has_both_branches_and_kahan_lowers_round_off() {
         // issue asks for -1 +- 0.2; measured here it is steeper (Euler -1.28,
         // leapfrog -1.89): digits of u dt are lost progressively before the
         // increments vanish whole (see the scene's digits panel).
-        assert!(a.roundoff_slope < -0.8, "{}: {a:?}", scheme.name());
+        assert!(a.roundoff_slope.unwrap() < -0.8, "{}: {a:?}", scheme.name());
         let compensated = curve(scheme, true);
         let gain = plain.last().unwrap().1 / compensated.last().unwrap().1;
         assert!(gain >= 10.0, "{}: Kahan gain {gain}", scheme.name());
@@ -201,8 +202,8 @@ fn the_position_form_loses_more_than_the_velocity_form_as_dt_shrinks() {
     // O(1) numbers; the leapfrog adds O(dt). In 6 digits at dt = 1e-4 the
     // position form has lost the solution entirely.
     let p = Precision::Decimal(6);
-    let position = point(p, Scheme::PositionVerlet, false, 1e-4, 1.0);
-    let velocity = point(p, Scheme::Leapfrog, false, 1e-4, 1.0);
+    let position = point(p, Scheme::StormerVerlet, false, 1e-4, 1.0).unwrap();
+    let velocity = point(p, Scheme::StaggeredLeapfrog, false, 1e-4, 1.0).unwrap();
     assert!(
         position > 100.0 * velocity,
         "position {position:.2e}, velocity {velocity:.2e}"

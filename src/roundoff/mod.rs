@@ -9,8 +9,9 @@ pub mod digits;
 pub mod example;
 pub mod oscillator;
 pub mod precision;
+pub mod sweep;
 pub mod ucurve;
 
 pub use arithmetic::{Arithmetic, Binary, BinaryFormat};
 pub use decimal::{Decimal, DecimalArithmetic};
-pub use precision::Precision;
+pub use precision::{NumberFormat, Precision};

@@ -1,50 +1,23 @@
 //! The oscillator x'' = -x, x(0) = 1, u(0) = 0, integrated entirely in a
-//! chosen arithmetic: explicit Euler, leapfrog in velocity form (kick-drift,
-//! notes eqs. 13-14) and Verlet in position form (notes sec.4.3), with
+//! chosen arithmetic: explicit Euler, the staggered leapfrog in velocity
+//! form (kick-drift, notes eqs. 13-14) and Stormer-Verlet in position form
+//! (notes sec.4.3), with
 //! optional Kahan compensation of the updates x <- x + dt u and
 //! u <- u - dt x. Both: the velocity, O(1) like x, loses the same digits of
 //! its small increments, and compensating x alone gains nothing (measured).
 
 use super::Arithmetic;
+use crate::integrators::Scheme;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Scheme {
-    Euler,
-    Leapfrog,
-    /// x^{n+1} = 2x^n - x^{n-1} - dt^2 x^n.
-    PositionVerlet,
-}
-
-impl Scheme {
-    pub fn name(self) -> &'static str {
-        match self {
-            Scheme::Euler => "euler",
-            Scheme::Leapfrog => "leapfrog",
-            Scheme::PositionVerlet => "stormer_verlet",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Scheme::Euler => "explicit Euler",
-            Scheme::Leapfrog => "leapfrog (velocity form)",
-            Scheme::PositionVerlet => "Verlet (position form)",
-        }
-    }
-
-    pub fn order(self) -> u32 {
-        match self {
-            Scheme::Euler => 1,
-            _ => 2,
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Scheme> {
-        [Scheme::Euler, Scheme::Leapfrog, Scheme::PositionVerlet]
-            .into_iter()
-            .find(|s| s.name() == name)
-    }
-}
+/// The schemes written here over any arithmetic (the catalogue's names and
+/// orders): explicit Euler, the staggered leapfrog in its velocity form
+/// (kick-drift, notes eqs. 13-14) and Stormer-Verlet in position form,
+/// x^{n+1} = 2x^n - x^{n-1} - dt^2 x^n (sec.4.3).
+pub const SCHEMES: [Scheme; 3] = [
+    Scheme::ExplicitEuler,
+    Scheme::StaggeredLeapfrog,
+    Scheme::StormerVerlet,
+];
 
 /// A run that can be advanced in pieces (for sliced sweeps).
 pub trait Stepper {
@@ -55,9 +28,17 @@ pub trait Stepper {
     fn steps_left(&self) -> u64;
 }
 
+/// How a scheme of [`SCHEMES`] updates (so `step` matches exhaustively).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Form {
+    Euler,
+    Leapfrog,
+    Position,
+}
+
 pub struct Run<A: Arithmetic> {
     a: A,
-    scheme: Scheme,
+    form: Form,
     kahan: bool,
     dt: A::Num,
     dt2: A::Num,
@@ -74,24 +55,36 @@ pub struct Run<A: Arithmetic> {
 }
 
 impl<A: Arithmetic> Run<A> {
-    /// A run of `steps` steps of dt from x = 1, u = 0.
-    pub fn new(a: A, scheme: Scheme, kahan: bool, dt: f64, steps: u64) -> Self {
+    /// A run of `steps` steps of dt from x = 1, u = 0; None for a scheme
+    /// not in [`SCHEMES`].
+    pub fn new(a: A, scheme: Scheme, kahan: bool, dt: f64, steps: u64) -> Option<Self> {
         let d = a.nearest(dt);
         let dt2 = a.mul(d, d);
         let one = a.nearest(1.0);
         let zero = a.nearest(0.0);
         let half = a.nearest(0.5);
-        let (x, other, n) = match scheme {
-            Scheme::Euler => (one, zero, 0),
+        let (form, x, other, n) = match scheme {
+            Scheme::ExplicitEuler => (Form::Euler, one, zero, 0),
             // u^{1/2} = u^0 - dt/2 x^0
-            Scheme::Leapfrog => (one, a.sub(zero, a.mul(a.mul(half, d), one)), 0),
+            Scheme::StaggeredLeapfrog => (
+                Form::Leapfrog,
+                one,
+                a.sub(zero, a.mul(a.mul(half, d), one)),
+                0,
+            ),
             // x^1 = x^0 + dt u^0 - dt^2/2 x^0 (the Taylor start); other = x^0.
-            Scheme::PositionVerlet => (a.sub(one, a.mul(a.mul(half, dt2), one)), one, 1),
+            Scheme::StormerVerlet => (
+                Form::Position,
+                a.sub(one, a.mul(a.mul(half, dt2), one)),
+                one,
+                1,
+            ),
+            _ => return None,
         };
         let dt_f64 = a.to_f64(d);
-        Run {
+        Some(Run {
             a,
-            scheme,
+            form,
             kahan,
             dt: d,
             dt2,
@@ -102,7 +95,7 @@ impl<A: Arithmetic> Run<A> {
             n,
             end: steps.max(n),
             dt_f64,
-        }
+        })
     }
 
     /// sum + inc, compensated if asked (Kahan: the low part the rounded sum
@@ -120,8 +113,8 @@ impl<A: Arithmetic> Run<A> {
 
     fn step(&mut self) {
         let a = self.a;
-        match self.scheme {
-            Scheme::Euler => {
+        match self.form {
+            Form::Euler => {
                 let (dx, du) = (a.mul(self.dt, self.other), a.mul(self.dt, self.x));
                 Self::accumulate(a, self.kahan, &mut self.x, &mut self.carry, dx);
                 Self::accumulate(
@@ -132,7 +125,7 @@ impl<A: Arithmetic> Run<A> {
                     a.sub(a.nearest(0.0), du),
                 );
             }
-            Scheme::Leapfrog => {
+            Form::Leapfrog => {
                 let dx = a.mul(self.dt, self.other);
                 Self::accumulate(a, self.kahan, &mut self.x, &mut self.carry, dx);
                 let du = a.mul(self.dt, self.x);
@@ -144,7 +137,7 @@ impl<A: Arithmetic> Run<A> {
                     a.sub(a.nearest(0.0), du),
                 );
             }
-            Scheme::PositionVerlet => {
+            Form::Position => {
                 let next = a.sub(
                     a.sub(a.add(self.x, self.x), self.other),
                     a.mul(self.dt2, self.x),

@@ -1,8 +1,21 @@
 //! The arithmetic chosen at run time, and the runs built in it.
 
 use super::example::{Flight, FreeFlight};
-use super::oscillator::{Run, Scheme, Stepper};
+use super::oscillator::{Run, Stepper};
 use super::{Arithmetic, Binary, BinaryFormat, DecimalArithmetic};
+use crate::choice_enum;
+use crate::integrators::Scheme;
+
+choice_enum! {
+    /// The number formats the round-off scene offers.
+    pub enum NumberFormat {
+        Decimal = ("decimal", "p-digit decimal"),
+        F64 = ("f64", "binary64 (double)"),
+        F32 = ("f32", "binary32 (single)"),
+        F16 = ("f16", "binary16 (half)"),
+        Bf16 = ("bf16", "bfloat16"),
+    }
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Precision {
@@ -11,6 +24,32 @@ pub enum Precision {
 }
 
 impl Precision {
+    /// The arithmetic of a format (`digits` for the decimal one, 1..=15).
+    pub fn of(format: NumberFormat, digits: u32) -> Self {
+        match format {
+            NumberFormat::Decimal => Precision::Decimal(digits.clamp(1, 15)),
+            NumberFormat::F64 => Precision::Binary(BinaryFormat::F64),
+            NumberFormat::F32 => Precision::Binary(BinaryFormat::F32),
+            NumberFormat::F16 => Precision::Binary(BinaryFormat::F16),
+            NumberFormat::Bf16 => Precision::Binary(BinaryFormat::Bf16),
+        }
+    }
+
+    /// "6-digit decimal", "binary16 (half)".
+    pub fn label(self) -> String {
+        match self {
+            Precision::Decimal(p) => format!("{p}-digit decimal"),
+            Precision::Binary(f) => match f {
+                BinaryFormat::F64 => NumberFormat::F64,
+                BinaryFormat::F32 => NumberFormat::F32,
+                BinaryFormat::F16 => NumberFormat::F16,
+                BinaryFormat::Bf16 => NumberFormat::Bf16,
+            }
+            .label()
+            .to_string(),
+        }
+    }
+
     pub fn unit_roundoff(self) -> f64 {
         match self {
             Precision::Decimal(p) => DecimalArithmetic::new(p).unit_roundoff(),
@@ -37,18 +76,19 @@ impl Precision {
         }
     }
 
-    /// An oscillator run of `scheme` in this arithmetic.
-    pub fn run(self, scheme: Scheme, kahan: bool, dt: f64, steps: u64) -> Box<dyn Stepper> {
-        match self {
+    /// An oscillator run of `scheme` in this arithmetic; None for a scheme
+    /// the round-off library does not write (see `oscillator::SCHEMES`).
+    pub fn run(self, scheme: Scheme, kahan: bool, dt: f64, steps: u64) -> Option<Box<dyn Stepper>> {
+        Some(match self {
             Precision::Decimal(p) => Box::new(Run::new(
                 DecimalArithmetic::new(p),
                 scheme,
                 kahan,
                 dt,
                 steps,
-            )),
-            Precision::Binary(f) => Box::new(Run::new(Binary(f), scheme, kahan, dt, steps)),
-        }
+            )?),
+            Precision::Binary(f) => Box::new(Run::new(Binary(f), scheme, kahan, dt, steps)?),
+        })
     }
 
     /// Example 1.3's x <- x + u dt in this arithmetic.

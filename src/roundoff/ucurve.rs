@@ -4,8 +4,9 @@
 //! percent apart: rounding errors are deterministic in dt's digits, and a
 //! single dt gives a jagged curve.
 
-use super::oscillator::{global_error, Scheme};
+use super::oscillator::global_error;
 use super::Precision;
+use crate::integrators::Scheme;
 use crate::numerics::fit::log_log_slope;
 
 /// dt = 10^(-k/4) for k in this range: 1e-1 down to 1e-6.
@@ -20,36 +21,48 @@ pub fn dts() -> Vec<f64> {
         .collect()
 }
 
-/// One point: RMS over JITTER of the error at t_final (steps = t_final/dt).
-pub fn point(precision: Precision, scheme: Scheme, kahan: bool, dt: f64, t_final: f64) -> f64 {
-    let sq: f64 = JITTER
-        .iter()
-        .map(|j| {
-            let steps = (t_final / (dt * j)).round().max(1.0) as u64;
-            let mut r = precision.run(scheme, kahan, t_final / steps as f64, steps);
-            r.advance(u64::MAX);
-            global_error(r.as_ref()).powi(2)
-        })
-        .sum();
-    libm::sqrt(sq / JITTER.len() as f64)
+/// The steps of jittered run j at dt: the run is t_final / steps long.
+pub fn jittered_steps(dt: f64, j: usize, t_final: f64) -> u64 {
+    (t_final / (dt * JITTER[j])).round().max(1.0) as u64
 }
 
-/// What a measured curve says.
+/// One point: RMS over JITTER of the error at t_final (steps = t_final/dt);
+/// None for a scheme the round-off library does not write.
+pub fn point(
+    precision: Precision,
+    scheme: Scheme,
+    kahan: bool,
+    dt: f64,
+    t_final: f64,
+) -> Option<f64> {
+    let mut sq = 0.0;
+    for j in 0..JITTER.len() {
+        let steps = jittered_steps(dt, j, t_final);
+        let mut r = precision.run(scheme, kahan, t_final / steps as f64, steps)?;
+        r.advance(u64::MAX);
+        sq += global_error(r.as_ref()).powi(2);
+    }
+    Some(libm::sqrt(sq / JITTER.len() as f64))
+}
+
+/// What a measured curve says (None: too few points for it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Analysis {
     /// The dt of the smallest error.
     pub best_dt: f64,
     pub best_error: f64,
     /// Slope of the truncation branch: dt > best_dt, error at least 10x the
-    /// round-off floor (the best error) and below 0.1.
-    pub truncation_slope: f64,
+    /// round-off floor (the best error) and below 0.1; points used.
+    pub truncation_slope: Option<f64>,
+    pub truncation_points: usize,
     /// Slope of the points between 4 x the stagnation step and best_dt.
-    pub roundoff_slope: f64,
+    pub roundoff_slope: Option<f64>,
+    pub roundoff_points: usize,
     /// The best dt predicted by the worst-case model E = C dt^p + N u with
     /// N = t_final / dt steps each losing u, C from the truncation branch:
     /// dt* = (t_final u / (p C))^(1 / (p + 1)). A bound: rounding errors
     /// partly cancel, so the measured best dt is smaller.
-    pub predicted_best_dt: f64,
+    pub predicted_best_dt: Option<f64>,
 }
 
 /// Below this dt an increment dt u (|u| <= 1) is under half an ulp of an
@@ -80,7 +93,7 @@ pub fn analyse(points: &[(f64, f64)], order: u32, precision: Precision, t_final:
         .copied()
         .filter(|(d, _)| *d > 4.0 * stag && *d < best_dt)
         .collect();
-    let truncation_slope = log_log_slope(&truncation);
+    let slope = |pts: &[(f64, f64)]| (pts.len() >= 2).then(|| log_log_slope(pts));
     // C from the truncation branch: the mean of e / dt^p over it.
     let c = truncation
         .iter()
@@ -88,12 +101,14 @@ pub fn analyse(points: &[(f64, f64)], order: u32, precision: Precision, t_final:
         .sum::<f64>()
         / truncation.len().max(1) as f64;
     let u = precision.unit_roundoff();
-    let predicted_best_dt = libm::pow(t_final * u / (order as f64 * c), 1.0 / (order as f64 + 1.0));
+    let predicted = libm::pow(t_final * u / (order as f64 * c), 1.0 / (order as f64 + 1.0));
     Analysis {
         best_dt,
         best_error,
-        truncation_slope,
-        roundoff_slope: log_log_slope(&roundoff),
-        predicted_best_dt,
+        truncation_slope: slope(&truncation),
+        truncation_points: truncation.len(),
+        roundoff_slope: slope(&roundoff),
+        roundoff_points: roundoff.len(),
+        predicted_best_dt: (!truncation.is_empty() && predicted.is_finite()).then_some(predicted),
     }
 }

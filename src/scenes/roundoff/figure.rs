@@ -2,7 +2,11 @@
 //! the digits each Verlet form loses per update.
 
 use super::{Roundoff, U, X0};
+use crate::integrators::Scheme;
+use crate::render::range::decades;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::roundoff::oscillator::SCHEMES;
+use crate::work::Sliced;
 
 pub fn build(s: &Roundoff) -> Figure {
     Figure {
@@ -11,10 +15,7 @@ pub fn build(s: &Roundoff) -> Figure {
 }
 
 fn format_name(s: &Roundoff) -> String {
-    match s.precision {
-        crate::roundoff::Precision::Decimal(p) => format!("{p}-digit decimal"),
-        crate::roundoff::Precision::Binary(f) => format!("{f:?}").to_lowercase(),
-    }
+    s.precision.label()
 }
 
 fn ucurve(s: &Roundoff) -> Panel {
@@ -22,10 +23,8 @@ fn ucurve(s: &Roundoff) -> Panel {
     let mut items = Vec::new();
     let mut ys = Vec::new();
     for (c, curve) in sw.curves.iter().enumerate() {
-        let scheme_index = [0, 1, 2][curve.scheme as usize];
-        let faint = s.kahan
-            && !curve.kahan
-            && curve.scheme != crate::roundoff::oscillator::Scheme::PositionVerlet;
+        let scheme_index = SCHEMES.iter().position(|&x| x == curve.scheme).unwrap_or(0);
+        let faint = s.kahan && !curve.kahan && curve.scheme != Scheme::StormerVerlet;
         let color = Rgba::palette(scheme_index).with_alpha(if faint { 0.4 } else { 1.0 });
         let pts: Vec<(f64, f64)> = sw
             .points(c)
@@ -55,16 +54,8 @@ fn ucurve(s: &Roundoff) -> Panel {
             });
         }
     }
-    let lo = ys
-        .iter()
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(f64::INFINITY, f64::min);
-    let (lo, hi) = if lo.is_finite() {
-        ((lo - 0.5).floor(), 0.5)
-    } else {
-        (-10.0, 0.5)
-    };
+    let (lo, _) = decades(ys.iter().map(|y| y - 0.5), f64::NEG_INFINITY, (-10.0, 0.0));
+    let hi = 0.5;
     let x = log10(s.dt);
     items.push(Item::Line {
         points: vec![(x, lo), (x, hi)],

@@ -4,44 +4,35 @@
 //! compensation; and why Verlet's position form loses more than leapfrog.
 
 mod figure;
-mod sweep;
+mod readings;
 
-use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use super::{ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::choice::Switch;
+use crate::integrators::catalogue::options;
+use crate::integrators::Scheme;
 use crate::render::Figure;
 use crate::roundoff::digits::split_increment;
 use crate::roundoff::example::FreeFlight;
-use crate::roundoff::oscillator::Scheme;
-use crate::roundoff::{BinaryFormat, Precision};
+use crate::roundoff::oscillator::SCHEMES;
+use crate::roundoff::sweep::Sweep;
+use crate::roundoff::{NumberFormat, Precision};
+use crate::work::slice;
 use std::collections::VecDeque;
-use sweep::Sweep;
 
-const FORMATS: &[(&str, &str)] = &[
-    ("decimal", "p-digit decimal"),
-    ("f64", "binary64 (double)"),
-    ("f32", "binary32 (single)"),
-    ("f16", "binary16 (half)"),
-    ("bf16", "bfloat16"),
-];
-
-const SCHEMES: &[(&str, &str)] = &[
-    ("euler", "explicit Euler"),
-    ("leapfrog", "leapfrog (velocity form)"),
-    ("stormer_verlet", "Verlet (position form)"),
-];
-
-const COMPENSATION: &[(&str, &str)] = &[("off", "plain sums"), ("on", "Kahan compensated sums")];
+const SCHEME_OPTIONS: [(&str, &str); SCHEMES.len()] = options(SCHEMES);
 
 static PARAMS: [ParamSpec; 6] = [
-    ParamSpec::choice("format", "number format", "decimal", FORMATS).help("The arithmetic every operation is rounded to."),
+    ParamSpec::choice("format", "number format", "decimal", &NumberFormat::OPTIONS).help("The arithmetic every operation is rounded to."),
     ParamSpec::integer("digits", "digits p", "6", 1.0, 15.0)
         .help("Significant decimal digits of the decimal format (Example 1.3 uses 6), round half to even."),
     ParamSpec::number("dt", "time step dt", "0.001", 1e-6, 0.5)
         .log()
         .unit("time")
         .help("The step of the live update x + u dt (marked on the U-curve)."),
-    ParamSpec::set("scheme", "schemes", "euler,leapfrog,stormer_verlet", SCHEMES)
+    ParamSpec::set("scheme", "schemes", "euler,staggered_leapfrog,stormer_verlet", &SCHEME_OPTIONS)
+        .aliases(&[("leapfrog", "staggered_leapfrog")])
         .help("Schemes of the U-curve, on x'' = -x from x = 1, u = 0."),
-    ParamSpec::choice("compensation", "compensation", "off", COMPENSATION)
+    ParamSpec::switch("compensation", "Kahan compensation", Switch::Off)
         .help("Kahan summation of the position and velocity updates (the U-curve then shows both)."),
     ParamSpec::number("t_final", "final time", "1", 0.1, 10.0)
         .log()
@@ -53,8 +44,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "roundoff",
     title: "Round-off",
     lesson: "Digits lost in x + u dt, the U-curve where truncation meets round-off, Kahan's remedy, and Verlet's position form.",
-    try_this: "",
-    units: "",
+    try_this: "Press Step a few times: each update adds u dt to x, and the digits of u dt after the bar are lost. Then make dt smaller or the digits fewer and watch the U-curve: below the best dt (black dots) round-off, not truncation, sets the error.",
+    units: "Dimensionless: x'' = -x from x = 1 and Example 1.3's x and u are numbers of order one.",
     notes: "ch.1 sec.4.2-4.3",
     params: &PARAMS,
     thumbnail: (0, 2),
@@ -92,25 +83,15 @@ pub struct Roundoff {
 }
 
 pub fn precision_from(p: &Params) -> Precision {
-    match p.choice("format") {
-        "f64" => Precision::Binary(BinaryFormat::F64),
-        "f32" => Precision::Binary(BinaryFormat::F32),
-        "f16" => Precision::Binary(BinaryFormat::F16),
-        "bf16" => Precision::Binary(BinaryFormat::Bf16),
-        _ => Precision::Decimal(p.number("digits") as u32),
-    }
+    Precision::of(p.pick::<NumberFormat>("format"), p.number("digits") as u32)
 }
 
 impl Roundoff {
     pub fn new(p: &Params) -> Self {
         let precision = precision_from(p);
         let dt = p.number("dt");
-        let kahan = p.choice("compensation") == "on";
-        let schemes: Vec<Scheme> = p
-            .set("scheme")
-            .iter()
-            .filter_map(|n| Scheme::from_name(n))
-            .collect();
+        let kahan = p.flag("compensation");
+        let schemes = p.picks::<Scheme>("scheme");
         Roundoff {
             precision,
             dt,
@@ -135,7 +116,11 @@ impl Scene for Roundoff {
         let (before, inc, after) = self.flight.step();
         self.steps += 1;
         if !after.is_finite() {
-            return Err(format!("x turned {after} in {:?}", self.precision));
+            return Err(format!(
+                "x + u dt overflowed the largest number of {} after {} updates",
+                self.precision.label(),
+                self.steps
+            ));
         }
         let (kept, lost, survive) = self.split(before, inc);
         if self.updates.len() == TABLE_ROWS {
@@ -154,37 +139,22 @@ impl Scene for Roundoff {
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        self.sweep.work(clock, budget_ms)
+        slice(&mut self.sweep, clock, budget_ms)
     }
 
-    fn observables(&self) -> Vec<Observable> {
-        let (_, _, survive) = self.split(X0, U * self.dt);
-        let x = self
-            .updates
-            .back()
-            .map_or(self.precision.round(X0), |u| u.after);
-        let exact = self.flight.exact(self.steps);
-        let mut out = vec![
-            Observable::legacy(
-                "unit_roundoff",
-                "unit round-off u",
-                self.precision.unit_roundoff(),
-            ),
-            Observable::legacy(
-                "digits_survive",
-                "digits of u dt that survive in x + u dt",
-                survive as f64,
-            ),
-            Observable::legacy("x", "x_n (Example 1.3)", x),
-            Observable::legacy("x_error", "|x_n - (x_0 + n u dt)|", (x - exact).abs()),
-        ];
-        out.extend(
-            self.sweep
-                .observables()
-                .into_iter()
-                .map(|(n, l, v)| Observable::legacy(n, l, v)),
-        );
-        out
+    fn work_label(&self) -> &'static str {
+        "computing the U-curve"
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        match self.precision {
+            Precision::Decimal(_) => Vec::new(),
+            Precision::Binary(_) => vec![("digits", "only the decimal format has a digit count")],
+        }
+    }
+
+    fn observables(&self) -> Vec<super::Observable> {
+        readings::all(self)
     }
 
     fn series(&self) -> Vec<Series> {
@@ -193,16 +163,12 @@ impl Scene for Roundoff {
             .iter()
             .map(|u| vec![u.n as f64, u.before, u.inc, u.after, u.survive as f64])
             .collect();
-        let example = Series {
-            name: "example".into(),
-            columns: ["n", "x_before", "u_dt", "x_after", "digits_survive"]
-                .map(String::from)
-                .to_vec(),
+        let example = Series::new(
+            "example",
+            &["n", "x_before", "u_dt", "x_after", "digits_survive"],
             rows,
-        };
-        let mut out = vec![example];
-        out.extend(self.sweep.series());
-        out
+        );
+        vec![example, readings::ucurve_series(&self.sweep)]
     }
 
     fn figure(&self) -> Figure {
