@@ -478,7 +478,7 @@ fn lyapunov_prints_the_separation_series_and_the_exponent_fitted_to_it() {
     // The notes' horizon from the same numbers.
     let horizon = o["horizon"].as_f64().unwrap();
     assert!((horizon - (1.0f64 / 1e-10).ln() / lambda).abs() < 1e-9 * horizon);
-    assert_eq!(o["identical"].as_f64(), Some(0.0));
+    assert_eq!(o["identical"], false);
 }
 
 #[test]

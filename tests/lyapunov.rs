@@ -3,11 +3,11 @@
 //! of the fitted exponent, bit-identical twins, round-off as the only
 //! perturbation, and the reversal experiment.
 
+use particle_lab::integrators::Scheme;
 use particle_lab::lyapunov::exponent::{auto_window, fit_exponent, Fit};
 use particle_lab::lyapunov::liquid::{prepare, Liquid};
 use particle_lab::lyapunov::reversal::Reversal;
 use particle_lab::lyapunov::twins::{Precision, Twins};
-use particle_lab::md::nve::Scheme;
 use particle_lab::md::System;
 
 fn liquid(dt: f64) -> (Liquid, System) {

@@ -223,23 +223,16 @@ fn a_4000_atom_liquid_conserves_energy_and_halving_dt_quarters_the_fluctuation()
 
 #[test]
 fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
-    use particle_lab::integrators::explicit::ClassicalRk4;
-    use particle_lab::integrators::verlet::PositionVerlet;
-    use particle_lab::md::nve::{Nve, Scheme};
-    let cases: [(Scheme, Box<dyn Integrator>, usize); 3] = [
-        (
-            Scheme::VelocityVerlet,
-            Box::new(VelocityVerlet::default()),
-            200,
-        ),
-        (
-            Scheme::PositionVerlet,
-            Box::new(PositionVerlet::default()),
-            200,
-        ),
-        (Scheme::Rk4, Box::new(ClassicalRk4::default()), 50),
-    ];
-    for (scheme, mut library, steps) in cases {
+    use particle_lab::integrators::{Evals, Scheme};
+    use particle_lab::md::nve::Nve;
+    // The same scheme of the catalogue, run by the integrators library
+    // (through its builder) and by md::nve.
+    for (scheme, steps) in [
+        (Scheme::VelocityVerlet, 200),
+        (Scheme::PositionVerlet, 200),
+        (Scheme::Rk4, 50),
+    ] {
+        let mut library = scheme.build(1);
         let (s, p) = particle_lab::md::dynamics::in_lj(5);
         let dt = 0.005;
         library.start(&p, &s.x, &s.v, dt).unwrap();
@@ -250,13 +243,18 @@ fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
         }
         let (_, x, v) = library.state();
         assert!(x == nve.x.as_slice() && v == nve.v.as_slice(), "{scheme:?}");
-        assert_eq!(nve.evaluations, 1 + steps as u64 * scheme.evaluations());
+        let per_step = match scheme.info().evals {
+            Evals::Fixed(k) => k as u64,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(nve.evaluations, 1 + steps as u64 * per_step);
     }
 }
 
 #[test]
 fn nve_in_f32_follows_f64_to_single_precision_at_first() {
-    use particle_lab::md::nve::{Nve, Scheme};
+    use particle_lab::integrators::Scheme;
+    use particle_lab::md::nve::Nve;
     let (s, p) = particle_lab::md::dynamics::in_lj(5);
     let mut wide = Nve::<f64>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();
     let mut narrow = Nve::<f32>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();

@@ -3,9 +3,9 @@
 //! such steps fit in a 60 Hz frame if stepping had the frame to itself.
 
 use super::{time_per_run, Table};
+use crate::integrators::Scheme;
 use crate::lyapunov::liquid::{prepare, Liquid};
 use crate::lyapunov::twins::{Precision, Twins};
-use crate::md::nve::Scheme;
 
 const BATCH_MS: f64 = 40.0;
 const BATCHES: u32 = 5;

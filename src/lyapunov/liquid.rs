@@ -3,8 +3,9 @@
 //! Verlet whose velocities are rescaled to the temperature every few steps
 //! (an equilibration, not a thermostat of the measured run).
 
+use crate::integrators::Scheme;
 use crate::md::lattice::{simple_cubic, thermalise};
-use crate::md::nve::{Nve, Scheme};
+use crate::md::nve::Nve;
 use crate::md::{Cutoff, LennardJones, System};
 
 /// Everything that fixes the initial liquid.

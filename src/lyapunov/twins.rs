@@ -2,21 +2,23 @@
 //! velocities changed by +eps and -eps (so the total momentum stays zero),
 //! stepped together, the separation recorded every step.
 
+use crate::integrators::Scheme;
 use crate::md::geometry::Geometry;
-use crate::md::nve::{Nve, Scheme, Trajectory};
+use crate::md::nve::{Nve, Trajectory};
 use crate::md::{LennardJones, System};
 
 use super::liquid::SKIN;
 
-/// The arithmetic of the two copies.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Precision {
-    /// Both in f64.
-    Double,
-    /// Both in f32 (an eps below f32's spacing of the velocities is lost).
-    Single,
-    /// The reference in f64, the twin in f32: round-off alone separates them.
-    SingleTwin,
+crate::choice_enum! {
+    /// The arithmetic of the two copies.
+    pub enum Precision {
+        /// Both in f64.
+        Double = ("f64", "both f64"),
+        /// Both in f32 (an eps below f32's spacing of the velocities is lost).
+        Single = ("f32", "both f32"),
+        /// The reference in f64, the twin in f32: round-off alone separates them.
+        SingleTwin = ("f32_twin", "reference f64, twin f32"),
+    }
 }
 
 pub struct Twins {

@@ -14,22 +14,37 @@ use super::pair_forces::{lj_pair_forces, PairSums};
 use super::pair_list::PairList;
 use super::real::Real;
 use super::{LennardJones, System};
+use crate::integrators::explicit::RK4_STAGES;
+use crate::integrators::{Evals, Scheme};
 use crate::md::dynamics::CLOSE_APPROACH;
 
+/// The catalogue's schemes written here for f64 and f32.
+pub const SCHEMES: [Scheme; 3] = [Scheme::VelocityVerlet, Scheme::PositionVerlet, Scheme::Rk4];
+
+/// How a scheme of [`SCHEMES`] steps (so `step` matches exhaustively).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Scheme {
+enum Form {
     VelocityVerlet,
     PositionVerlet,
     Rk4,
 }
 
-impl Scheme {
-    /// Force evaluations per step.
-    pub fn evaluations(self) -> u64 {
-        match self {
-            Scheme::Rk4 => 4,
-            _ => 1,
+impl Form {
+    fn of(s: Scheme) -> Option<Form> {
+        match s {
+            Scheme::VelocityVerlet => Some(Form::VelocityVerlet),
+            Scheme::PositionVerlet => Some(Form::PositionVerlet),
+            Scheme::Rk4 => Some(Form::Rk4),
+            _ => None,
         }
+    }
+}
+
+/// Force evaluations per step, as the catalogue declares them.
+fn evaluations(s: Scheme) -> u64 {
+    match s.info().evals {
+        Evals::Fixed(k) => k as u64,
+        _ => 1,
     }
 }
 
@@ -39,6 +54,7 @@ pub struct Nve<T: Real> {
     pub geometry: Geometry,
     pub lj: LennardJones,
     pub scheme: Scheme,
+    form: Form,
     pub dt: f64,
     pub x: Vec<T>,
     pub v: Vec<T>,
@@ -80,7 +96,8 @@ fn evaluate<T: Real>(
 }
 
 impl<T: Real> Nve<T> {
-    /// The system's state rounded to T; forces evaluated at it.
+    /// The system's state rounded to T; forces evaluated at it. Err for a
+    /// scheme not in [`SCHEMES`] or a start that is a near-collision.
     pub fn new(
         s: &System,
         lj: LennardJones,
@@ -88,6 +105,12 @@ impl<T: Real> Nve<T> {
         scheme: Scheme,
         dt: f64,
     ) -> Result<Self, String> {
+        let form = Form::of(scheme).ok_or_else(|| {
+            format!(
+                "{} is not written for MD here (only velocity and position Verlet, RK4)",
+                scheme.label()
+            )
+        })?;
         let geometry = s.geometry();
         let x: Vec<T> = s.x.iter().map(|&u| T::of(u)).collect();
         let v: Vec<T> = s.v.iter().map(|&u| T::of(u)).collect();
@@ -99,6 +122,7 @@ impl<T: Real> Nve<T> {
             geometry,
             lj,
             scheme,
+            form,
             dt,
             x,
             v,
@@ -126,12 +150,12 @@ impl<T: Real> Nve<T> {
     /// One step; a list rebuild it needs may copy `donor` (see
     /// [`PairList::update_from`]). The result is the same bits either way.
     pub fn step_sharing(&mut self, donor: Option<&PairList>) -> Result<(), String> {
-        match self.scheme {
-            Scheme::VelocityVerlet => self.velocity_verlet(donor),
-            Scheme::PositionVerlet => self.position_verlet(donor),
-            Scheme::Rk4 => self.rk4(donor),
+        match self.form {
+            Form::VelocityVerlet => self.velocity_verlet(donor),
+            Form::PositionVerlet => self.position_verlet(donor),
+            Form::Rk4 => self.rk4(donor),
         }?;
-        self.evaluations += self.scheme.evaluations();
+        self.evaluations += evaluations(self.scheme);
         Ok(())
     }
 
@@ -177,7 +201,7 @@ impl<T: Real> Nve<T> {
         arg_v.copy_from_slice(&self.v);
         sum_x.fill(T::ZERO);
         sum_v.fill(T::ZERO);
-        for (w, next) in [(1.0, 0.5), (2.0, 0.5), (2.0, 1.0), (1.0, 0.0)] {
+        for (_, w, next) in RK4_STAGES {
             let (g, lj) = (&self.geometry, &self.lj);
             self.last = evaluate(g, lj, (&mut self.list, donor), (arg_x, &mut self.a), false)?;
             let (w, h) = (T::of(w), T::of(next * dt));

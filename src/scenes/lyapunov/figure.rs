@@ -5,14 +5,18 @@
 use super::view::{box_edges, REACH};
 use super::Lyapunov;
 use crate::lyapunov::exponent;
-use crate::render::{finite_range, log10, Axis, Figure, Item, Panel, Rgba};
+use crate::render::range::padded_at_least;
+use crate::render::{finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba};
+
+/// The smallest span of the energy panel, in ε per atom.
+const ENERGY_SPAN: f64 = 2e-4;
 
 /// Colour bands of the drift |r_i - r'_i|: one per decade from 1e-12 to 1.
 const LOWEST_DECADE: i32 = -12;
 
 pub fn build(s: &Lyapunov) -> Figure {
     let mut panels = vec![atoms(s), separation(s)];
-    panels.push(if s.reversal().is_some() {
+    panels.push(if s.reversal.as_ref().is_some() {
         reversal(s)
     } else {
         energies(s)
@@ -40,7 +44,7 @@ fn message_panel(id: &'static str, title: &str, frame: [f64; 4], text: String) -
 
 fn atoms(s: &Lyapunov) -> Panel {
     const FRAME: [f64; 4] = [0.0, 0.0, 0.42, 1.0];
-    let Some(tw) = s.twins() else {
+    let Some(tw) = s.twins.as_ref() else {
         return message_panel(
             "atoms",
             "atoms",
@@ -48,7 +52,7 @@ fn atoms(s: &Lyapunov) -> Panel {
             "the liquid could not be made".into(),
         );
     };
-    let l = s.edge();
+    let l = s.edge;
     let n = tw.reference.atoms();
     let bands = (-LOWEST_DECADE + 1) as usize;
     let mut points: Vec<Vec<(f64, f64)>> = vec![Vec::new(); bands];
@@ -94,15 +98,21 @@ fn atoms(s: &Lyapunov) -> Panel {
         x: Axis::linear("", -half, half),
         y: Axis::linear("", -half, half),
         equal_aspect: true,
-        mesh: false,
         items,
+        colorbar: Some(ColorScale {
+            label: "|r_i - r'_i| (σ)".into(),
+            min: LOWEST_DECADE as f64,
+            max: 0.0,
+            map: ColorMap::Sequential,
+            log10: true,
+        }),
         ..Panel::default()
     }
 }
 
 fn separation(s: &Lyapunov) -> Panel {
     const FRAME: [f64; 4] = [0.47, 0.0, 1.0, 0.56];
-    let Some(tw) = s.twins() else {
+    let Some(tw) = s.twins.as_ref() else {
         return message_panel("separation", "separation", FRAME, String::new());
     };
     let n = tw.reference.atoms();
@@ -116,7 +126,7 @@ fn separation(s: &Lyapunov) -> Panel {
         .chain(tw.history.last())
         .map(|&(t, d)| (t, log10(d)))
         .collect();
-    let saturation = log10(exponent::saturation(n, s.edge()));
+    let saturation = log10(exponent::saturation(n, s.edge));
     let y_min = finite_range(line.iter().map(|p| p.1)).map_or(-30.0, |(lo, _)| lo.floor());
     let y_max = saturation.ceil() + 1.0;
     let mut items = Vec::new();
@@ -135,7 +145,7 @@ fn separation(s: &Lyapunov) -> Panel {
         label: Some(label),
     };
     items.push(flat(saturation, Rgba::GREY, "box scale N L²/4".into()));
-    let delta2 = 2.0 * log10(s.delta_max());
+    let delta2 = 2.0 * log10(s.delta_max);
     if delta2 > y_min && delta2 < y_max {
         items.push(flat(delta2, Rgba::palette(3), "δmax²".into()));
     }
@@ -182,7 +192,7 @@ fn separation(s: &Lyapunov) -> Panel {
 
 fn reversal(s: &Lyapunov) -> Panel {
     const FRAME: [f64; 4] = [0.47, 0.64, 1.0, 1.0];
-    let Some(r) = s.reversal() else {
+    let Some(r) = s.reversal.as_ref() else {
         return message_panel("reversal", "reversal", FRAME, String::new());
     };
     let points: Vec<(f64, f64)> = r.results.iter().map(|&(t, d)| (t, log10(d))).collect();
@@ -225,15 +235,16 @@ fn reversal(s: &Lyapunov) -> Panel {
 
 fn energies(s: &Lyapunov) -> Panel {
     const FRAME: [f64; 4] = [0.47, 0.64, 1.0, 1.0];
-    let e = s.energies();
+    let e = &s.energies;
     let e0 = e.first().map_or(0.0, |r| r[1]);
     let series = |k: usize| -> Vec<(f64, f64)> { e.iter().map(|r| (r[0], r[k] - e0)).collect() };
-    let (lo, hi) = finite_range(e.iter().flat_map(|r| [r[1] - e0, r[2] - e0])).map_or(
+    // At least 1e-4 ε per atom: the drift of a well-resolved NVE run shows
+    // once it exceeds that, and a single reading at load gets a real span.
+    let (lo, hi) = padded_at_least(
+        e.iter().flat_map(|r| [r[1] - e0, r[2] - e0]),
+        0.1,
+        ENERGY_SPAN,
         (-1.0, 1.0),
-        |(lo, hi)| {
-            let pad = (0.1 * (hi - lo)).max(1e-6);
-            (lo - pad, hi + pad)
-        },
     );
     let t_end = e.last().map_or(1.0, |r| r[0].max(1.0));
     let items = vec![

@@ -6,48 +6,51 @@
 //! far each has drifted from its twin, and the reversal experiment.
 
 mod figure;
+mod readings;
 mod view;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::choice::Switch;
+use crate::choice_enum;
+use crate::integrators::catalogue::options;
+use crate::integrators::Scheme;
 use crate::lyapunov::exponent::{self, Fit};
 use crate::lyapunov::liquid::{self, Liquid};
 use crate::lyapunov::reversal::Reversal;
 use crate::lyapunov::twins::{Precision, Twins};
 use crate::md::lattice::simple_cubic_geometry;
-use crate::md::nve::Scheme;
+use crate::md::nve::SCHEMES;
 use crate::md::{Cutoff, LennardJones};
 use crate::render::Figure;
 use std::cell::Cell;
 
-const TWIN: &[(&str, &str)] = &[
-    ("perturbed", "two velocities changed by ±eps"),
-    ("identical", "identical (eps = 0, same seed)"),
-];
-const SCHEMES: &[(&str, &str)] = &[
-    ("velocity_verlet", "velocity Verlet"),
-    ("position_verlet", "position Verlet"),
-    ("rk4", "RK4 (not reversible)"),
-];
-const PRECISIONS: &[(&str, &str)] = &[
-    ("f64", "both f64"),
-    ("f32", "both f32"),
-    ("f32_twin", "reference f64, twin f32"),
-];
-const WINDOW: &[(&str, &str)] = &[
-    ("auto", "automatic"),
-    ("manual", "from / to below (drag on the plot)"),
-];
-const SWITCH: &[(&str, &str)] = &[("off", "off"), ("on", "on")];
+choice_enum! {
+    /// The twin: perturbed, or the same state (it must stay equal bit for bit).
+    pub enum Twin {
+        Perturbed = ("perturbed", "two velocities changed by ±eps"),
+        Identical = ("identical", "identical (eps = 0, same seed)"),
+    }
+}
+
+choice_enum! {
+    /// Where the exponent is fitted.
+    pub enum FitWindow {
+        Auto = ("auto", "automatic"),
+        Manual = ("manual", "from / to below (drag on the plot)"),
+    }
+}
+
+const SCHEME_OPTIONS: [(&str, &str); SCHEMES.len()] = options(SCHEMES);
 
 static PARAMS: [ParamSpec; 20] = [
     ParamSpec::number("eps", "perturbation eps", "1e-10", 1e-14, 1e-2)
         .log()
         .help("Added to v_x of atom 0 and subtracted from atom N/2 (the momentum stays zero)."),
-    ParamSpec::choice("twin", "twin", "perturbed", TWIN)
+    ParamSpec::choice("twin", "twin", "perturbed", &Twin::OPTIONS)
         .help("Identical: the twin is the same state; it must stay equal bit for bit."),
-    ParamSpec::choice("scheme", "integrator", "velocity_verlet", SCHEMES)
+    ParamSpec::choice("scheme", "integrator", "velocity_verlet", &SCHEME_OPTIONS)
         .help("Both copies use it (notes sec.7.1)."),
-    ParamSpec::choice("precision", "precision", "f64", PRECISIONS)
+    ParamSpec::choice("precision", "precision", "f64", &Precision::OPTIONS)
         .help("The arithmetic of the two copies; f64 against f32 separates even identical twins."),
     ParamSpec::number("dt", "time step dt", "0.005", 5e-4, 0.02)
         .log()
@@ -65,7 +68,7 @@ static PARAMS: [ParamSpec; 20] = [
         .help("Velocity Verlet with velocities rescaled every 10 steps, before t = 0."),
     ParamSpec::integer("seed", "seed", "1", 0.0, 1e9)
         .help("Velocities (and vacancies when N is not a cube)."),
-    ParamSpec::choice("window", "fit window", "auto", WINDOW)
+    ParamSpec::choice("window", "fit window", "auto", &FitWindow::OPTIONS)
         .live()
         .help("Auto: from t = 1 until D reaches N/1000 (a thirtieth of an atom each)."),
     ParamSpec::number("fit_from", "fit from", "1", 0.0, 200.0)
@@ -82,7 +85,7 @@ static PARAMS: [ParamSpec; 20] = [
         .unit("τ")
         .live()
         .help("For the notes' rule eps ~ δmax e^(-λ t_max)."),
-    ParamSpec::choice("reversal", "reversal experiment", "off", SWITCH)
+    ParamSpec::switch("reversal", "reversal experiment", Switch::Off)
         .help("Forward T, reverse velocities, back T; runs in the background."),
     ParamSpec::number("reversal_t", "reversal up to T", "4", 0.25, 16.0)
         .unit("τ")
@@ -100,8 +103,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "lyapunov",
     title: "Lyapunov instability",
     lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^(2λt), so every trajectory is predictable only up to a horizon.",
-    try_this: "",
-    units: "",
+    try_this: "Press Play and watch the separation D climb the log axis in a straight line, e^(2λt), until it bends over at the box scale; drag the shaded window's edges to refit λ. Then set twin = identical: D stays exactly 0, step after step.",
+    units: "Lennard-Jones reduced units: lengths in σ, energies in ε, time in τ = σ√(m/ε), temperature in ε/k_B (m = σ = ε = k_B = 1).",
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),
@@ -136,22 +139,6 @@ pub struct Lyapunov {
     edge: f64,
 }
 
-fn scheme(p: &Params) -> Scheme {
-    match p.choice("scheme") {
-        "position_verlet" => Scheme::PositionVerlet,
-        "rk4" => Scheme::Rk4,
-        _ => Scheme::VelocityVerlet,
-    }
-}
-
-fn precision(p: &Params) -> Precision {
-    match p.choice("precision") {
-        "f32" => Precision::Single,
-        "f32_twin" => Precision::SingleTwin,
-        _ => Precision::Double,
-    }
-}
-
 impl Lyapunov {
     pub fn new(p: &Params) -> Self {
         let atoms = p.number("atoms") as usize;
@@ -166,13 +153,13 @@ impl Lyapunov {
             equilibrate: p.number("equilibrate"),
             dt: p.number("dt"),
         };
-        let eps = if p.choice("twin") == "identical" {
-            0.0
-        } else {
-            p.number("eps")
+        let eps = match p.pick::<Twin>("twin") {
+            Twin::Identical => 0.0,
+            Twin::Perturbed => p.number("eps"),
         };
-        let started = liquid::prepare(&l)
-            .and_then(|s| Twins::new(&s, l.lj, scheme(p), l.dt, precision(p), eps));
+        let (scheme, precision) = (p.pick::<Scheme>("scheme"), p.pick::<Precision>("precision"));
+        let started =
+            liquid::prepare(&l).and_then(|s| Twins::new(&s, l.lj, scheme, l.dt, precision, eps));
         let mut scene = Lyapunov {
             twins: None,
             failure: None,
@@ -189,7 +176,7 @@ impl Lyapunov {
         scene.retune(p);
         match started {
             Ok(twins) => {
-                if p.choice("reversal") == "on" {
+                if p.flag("reversal") {
                     scene.reversal = Some(Reversal::new(
                         twins.reference.as_ref(),
                         twins.geometry,
@@ -240,26 +227,6 @@ impl Lyapunov {
         self.fit_cache.set(Some((key, fit)));
         fit
     }
-
-    pub fn twins(&self) -> Option<&Twins> {
-        self.twins.as_ref()
-    }
-
-    pub fn reversal(&self) -> Option<&Reversal> {
-        self.reversal.as_ref()
-    }
-
-    pub fn edge(&self) -> f64 {
-        self.edge
-    }
-
-    pub fn delta_max(&self) -> f64 {
-        self.delta_max
-    }
-
-    pub fn energies(&self) -> &[[f64; 5]] {
-        &self.energies
-    }
 }
 
 impl Scene for Lyapunov {
@@ -276,8 +243,10 @@ impl Scene for Lyapunov {
     }
 
     fn retune(&mut self, p: &Params) -> bool {
-        self.window =
-            (p.choice("window") == "manual").then(|| (p.number("fit_from"), p.number("fit_to")));
+        self.window = match p.pick::<FitWindow>("window") {
+            FitWindow::Manual => Some((p.number("fit_from"), p.number("fit_to"))),
+            FitWindow::Auto => None,
+        };
         self.delta_max = p.number("delta_max");
         self.t_max = p.number("t_max");
         self.camera = view::Camera::new(p.number("yaw"), p.number("pitch"));
@@ -293,99 +262,24 @@ impl Scene for Lyapunov {
     }
 
     fn observables(&self) -> Vec<Observable> {
-        let Some(tw) = &self.twins else {
-            return Vec::new();
-        };
-        let fit = self.fit();
-        let lambda = fit.map_or(f64::NAN, |f| f.lambda);
-        let (from, to) = fit.map_or((f64::NAN, f64::NAN), |f| f.window);
-        let e = self.energies.last().copied().unwrap_or([f64::NAN; 5]);
-        let e0 = self.energies.first().copied().unwrap_or([f64::NAN; 5]);
-        let reversal = self.reversal.as_ref();
-        let mut out = vec![
-            Observable::legacy("t", "time since the twins split", tw.steps as f64 * tw.dt),
-            Observable::legacy(
-                "separation",
-                "separation D = Σ|r_i - r'_i|²",
-                tw.separation(),
-            ),
-            Observable::legacy("lambda", "Lyapunov exponent λ (fit)", lambda),
-            Observable::legacy("fit_from", "fit window from", from),
-            Observable::legacy("fit_to", "fit window to", to),
-            Observable::legacy(
-                "horizon",
-                "horizon ln(δmax/eps)/λ",
-                exponent::horizon(lambda, self.delta_max, self.eps),
-            ),
-            Observable::legacy(
-                "horizon_measured",
-                "time √D reached δmax",
-                exponent::measured_horizon(&tw.history, self.delta_max).unwrap_or(f64::NAN),
-            ),
-            Observable::legacy(
-                "eps_for_t_max",
-                "eps ~ δmax e^(-λ t_max)",
-                exponent::tolerable_perturbation(lambda, self.delta_max, self.t_max),
-            ),
-            Observable::legacy(
-                "identical",
-                "twins equal bit for bit (1 = yes)",
-                if tw.identical() { 1.0 } else { 0.0 },
-            ),
-            Observable::legacy("temperature", "temperature (reference)", e[3]),
-            Observable::legacy("temperature_twin", "temperature (twin)", e[4]),
-            Observable::legacy("energy", "energy per atom (reference)", e[1]),
-            Observable::legacy("energy_twin", "energy per atom (twin)", e[2]),
-            Observable::legacy("energy_drift", "energy per atom since t = 0", e[1] - e0[1]),
-            Observable::legacy(
-                "force_evaluations",
-                "force evaluations (both copies)",
-                (tw.reference.evaluations() + tw.twin.evaluations()) as f64,
-            ),
-        ];
-        if let Some(r) = reversal {
-            out.push(Observable::legacy(
-                "reversal_done",
-                "reversal runs finished",
-                r.results.len() as f64,
-            ));
-            if let Some(&(t, d)) = r.results.last() {
-                out.push(Observable::legacy("reversal_t", "longest reversal T", t));
-                out.push(Observable::legacy("reversal_d", "D after T and back", d));
-            }
-        }
-        out
+        readings::all(self)
     }
 
     fn series(&self) -> Vec<Series> {
-        let Some(tw) = &self.twins else {
-            return Vec::new();
-        };
-        let fit = self.fit();
-        let mut out = vec![
-            Series {
-                name: "separation".into(),
-                columns: ["t", "D", "fit"].map(String::from).to_vec(),
-                rows: tw
-                    .history
-                    .iter()
-                    .map(|&(t, d)| vec![t, d, fit.map_or(f64::NAN, |f| f.at(t))])
-                    .collect(),
-            },
-            Series {
-                name: "energy".into(),
-                columns: ["t", "e_ref", "e_twin", "temp_ref", "temp_twin"]
-                    .map(String::from)
-                    .to_vec(),
-                rows: self.energies.iter().map(|e| e.to_vec()).collect(),
-            },
-        ];
-        if let Some(r) = &self.reversal {
-            out.push(Series {
-                name: "reversal".into(),
-                columns: ["T", "D"].map(String::from).to_vec(),
-                rows: r.results.iter().map(|&(t, d)| vec![t, d]).collect(),
-            });
+        readings::series(self)
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        if self.eps == 0.0 {
+            out.push(("eps", "the identical twin is not perturbed"));
+        }
+        if self.window.is_none() {
+            out.push(("fit_from", "the automatic window chooses its own start"));
+            out.push(("fit_to", "the automatic window chooses its own end"));
+        }
+        if self.reversal.is_none() {
+            out.push(("reversal_t", "the reversal experiment is off"));
         }
         out
     }
