@@ -3,15 +3,16 @@
 
 use super::real::Real;
 
-/// How the potential is cut at rc.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Cutoff {
-    /// u(r) for r < rc, 0 beyond: the energy jumps by u(rc) (LAMMPS lj/cut).
-    Truncated,
-    /// u(r) - u(rc): continuous energy, the force still jumps.
-    Shifted,
-    /// u(r) - u(rc) - (r - rc) u'(rc): energy and force continuous.
-    ForceShifted,
+crate::choice_enum! {
+    /// How the potential is cut at rc.
+    pub enum Cutoff {
+        /// u(r) for r < rc, 0 beyond: the energy jumps by u(rc) (LAMMPS lj/cut).
+        Truncated = ("truncated", "plain cut (energy jumps)"),
+        /// u(r) - u(rc): continuous energy, the force still jumps.
+        Shifted = ("shifted", "energy-shifted"),
+        /// u(r) - u(rc) - (r - rc) u'(rc): energy and force continuous.
+        ForceShifted = ("force_shifted", "force-shifted"),
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -3,14 +3,16 @@
 
 use super::Md;
 use crate::integrators::Integrator;
-use crate::render::{finite_range, Axis, Figure, Item, Panel, Rgba};
+use crate::md::thermo::Thermo;
+use crate::render::range::{padded, padded_at_least};
+use crate::render::{Axis, Figure, Item, Panel, Rgba};
 
 /// Depth bands of the projection.
 const BANDS: usize = 6;
 
 pub fn build(s: &Md) -> Figure {
     Figure {
-        panels: vec![atoms(s), energies(s), state(s)],
+        panels: vec![atoms(s), energies(s), total(s), state(s)],
     }
 }
 
@@ -45,8 +47,8 @@ fn atoms(s: &Md) -> Panel {
             s.steps
         ),
         frame: [0.0, 0.0, 0.45, 1.0],
-        x: Axis::linear("x", 0.0, l[0]),
-        y: Axis::linear("y", 0.0, l[1]),
+        x: Axis::linear("x (σ)", 0.0, l[0]),
+        y: Axis::linear("y (σ)", 0.0, l[1]),
         equal_aspect: true,
         mesh: false,
         items,
@@ -54,81 +56,99 @@ fn atoms(s: &Md) -> Panel {
     }
 }
 
-fn series(s: &Md, f: &dyn Fn(&crate::md::thermo::Thermo) -> f64) -> Vec<(f64, f64)> {
+fn series(s: &Md, f: &dyn Fn(&Thermo) -> f64) -> Vec<(f64, f64)> {
     s.history
         .iter()
         .map(|(k, t)| (*k as f64 * s.dt, f(t)))
         .collect()
 }
 
-fn bounds(points: &[Vec<(f64, f64)>]) -> (f64, f64) {
-    finite_range(points.iter().flatten().map(|p| p.1)).map_or((0.0, 1.0), |(lo, hi)| {
-        let pad = 0.05 * (hi - lo).max(1e-6);
-        (lo - pad, hi + pad)
-    })
+/// The smallest span of the total-energy panel, in ε per atom: a
+/// well-resolved NVE run stays inside it, so its conservation is seen as
+/// a flat line, and a drift or a plain cut's jumps as they leave it.
+const TOTAL_SPAN: f64 = 1e-3;
+
+fn line(points: Vec<(f64, f64)>, colour: usize, label: &str) -> Item {
+    Item::Line {
+        points,
+        color: Rgba::palette(colour),
+        width: 2,
+        label: Some(label.into()),
+    }
+}
+
+/// A panel of lines against t in the right column, row `row` of three.
+fn time_panel(
+    s: &Md,
+    (id, title, ylabel): (&'static str, &str, &str),
+    row: usize,
+    lines: Vec<Item>,
+    y: (f64, f64),
+) -> Panel {
+    let t_max = (s.steps as f64 * s.dt).max(s.dt * s.every as f64 * 10.0);
+    let mut items = lines;
+    if s.steps == 0 {
+        items.push(Item::Text {
+            at: (0.05 * t_max, 0.5 * (y.0 + y.1)),
+            text: "press Play: a thermo line every k steps".into(),
+            color: Rgba::GREY,
+        });
+    }
+    let top = row as f64 / 3.0;
+    Panel {
+        id,
+        title: title.into(),
+        frame: [0.45, top, 1.0, top + 1.0 / 3.0],
+        x: Axis::linear("t (τ)", 0.0, t_max),
+        y: Axis::linear(ylabel, y.0, y.1),
+        mesh: true,
+        items,
+        ..Panel::default()
+    }
 }
 
 fn energies(s: &Md) -> Panel {
-    let lines = [
-        series(s, &|t| t.total_per_atom),
+    let (pe, ke) = (
         series(s, &|t| t.potential_per_atom),
-    ];
-    let (lo, hi) = bounds(&lines);
-    let t_max = (s.steps as f64 * s.dt).max(s.dt);
-    let [total, pe] = lines;
-    Panel {
-        id: "energies",
-        title: "energy per atom".into(),
-        frame: [0.45, 0.0, 1.0, 0.5],
-        x: Axis::linear("t", 0.0, t_max),
-        y: Axis::linear("E / N", lo, hi),
-        equal_aspect: false,
-        mesh: true,
-        items: vec![
-            Item::Line {
-                points: total,
-                color: Rgba::palette(0),
-                width: 2,
-                label: Some("total".into()),
-            },
-            Item::Line {
-                points: pe,
-                color: Rgba::palette(1),
-                width: 2,
-                label: Some("potential".into()),
-            },
-        ],
-        ..Panel::default()
-    }
+        series(s, &|t| t.kinetic_per_atom),
+    );
+    let y = padded(pe.iter().chain(&ke).map(|p| p.1), 0.05, (-1.0, 1.0));
+    let title = (
+        "energies",
+        "potential and kinetic energy per atom",
+        "E / N (ε)",
+    );
+    time_panel(
+        s,
+        title,
+        0,
+        vec![line(pe, 1, "potential"), line(ke, 2, "kinetic")],
+        y,
+    )
+}
+
+/// The total energy per atom less its value at step 0, on its own scale.
+fn total(s: &Md) -> Panel {
+    let e0 = s.history.first().map_or(0.0, |h| h.1.total_per_atom);
+    let drift = series(s, &|t| t.total_per_atom - e0);
+    let y = padded_at_least(drift.iter().map(|p| p.1), 0.1, TOTAL_SPAN, (-1.0, 1.0));
+    let title = (
+        "total",
+        "total energy per atom, change since step 0 (NVE: it should not move)",
+        "ΔE / N (ε)",
+    );
+    time_panel(s, title, 1, vec![line(drift, 0, "total")], y)
 }
 
 fn state(s: &Md) -> Panel {
-    let lines = [series(s, &|t| t.temperature), series(s, &|t| t.pressure)];
-    let (lo, hi) = bounds(&lines);
-    let t_max = (s.steps as f64 * s.dt).max(s.dt);
-    let [temp, press] = lines;
-    Panel {
-        id: "state",
-        title: "temperature and pressure".into(),
-        frame: [0.45, 0.5, 1.0, 1.0],
-        x: Axis::linear("t", 0.0, t_max),
-        y: Axis::linear("", lo, hi),
-        equal_aspect: false,
-        mesh: true,
-        items: vec![
-            Item::Line {
-                points: temp,
-                color: Rgba::palette(2),
-                width: 2,
-                label: Some("T".into()),
-            },
-            Item::Line {
-                points: press,
-                color: Rgba::palette(3),
-                width: 2,
-                label: Some("P".into()),
-            },
-        ],
-        ..Panel::default()
-    }
+    let (temp, press) = (series(s, &|t| t.temperature), series(s, &|t| t.pressure));
+    let y = padded(temp.iter().chain(&press).map(|p| p.1), 0.05, (-1.0, 1.0));
+    let title = ("state", "temperature and pressure", "T (ε/k_B), P (ε/σ³)");
+    time_panel(
+        s,
+        title,
+        2,
+        vec![line(temp, 2, "T"), line(press, 3, "P")],
+        y,
+    )
 }

@@ -6,6 +6,7 @@
 mod figure;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::choice::Switch;
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
 use crate::md::dynamics::LjProblem;
@@ -14,13 +15,6 @@ use crate::md::neighbours::VerletList;
 use crate::md::thermo::{thermo_of, Thermo};
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
-
-const CUTOFFS: &[(&str, &str)] = &[
-    ("truncated", "plain cut (energy jumps)"),
-    ("shifted", "energy-shifted"),
-    ("force_shifted", "force-shifted"),
-];
-const SWITCH: &[(&str, &str)] = &[("off", "off"), ("on", "on")];
 
 static PARAMS: [ParamSpec; 9] = [
     ParamSpec::integer("cells", "fcc cells per side", "6", 2.0, 20.0)
@@ -31,9 +25,9 @@ static PARAMS: [ParamSpec; 9] = [
         .help("Velocities from the seed, 3N - 3 degrees of freedom."),
     ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 5.0)
         .help("The Lennard-Jones cutoff (at most half the box)."),
-    ParamSpec::choice("cutoff", "cutoff treatment", "truncated", CUTOFFS)
+    ParamSpec::choice("cutoff", "cutoff treatment", "truncated", &Cutoff::OPTIONS)
         .help("How u(r) is cut at rc."),
-    ParamSpec::choice("lrc", "long-range correction", "off", SWITCH)
+    ParamSpec::switch("lrc", "long-range correction", Switch::Off)
         .help("Add the tail corrections to the energy and pressure."),
     ParamSpec::number("dt", "time step dt", "0.005", 1e-4, 0.02)
         .log()
@@ -48,8 +42,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "md",
     title: "Lennard-Jones MD",
     lesson: "An NVE run of a Lennard-Jones solid or liquid: cutoffs, energy conservation and LAMMPS-style thermodynamics.",
-    try_this: "",
-    units: "",
+    try_this: "Press Play: potential and kinetic energy trade places while the total energy per atom stays put (its own panel shows how little it moves). Then pick the plain cut and watch the total jump each time a pair crosses rc; the shifted cuts smooth it.",
+    units: "Lennard-Jones reduced units: lengths in σ, energies in ε, time in τ = σ√(m/ε), temperature in ε/k_B, pressure in ε/σ³ (m = σ = ε = k_B = 1).",
     notes: "ch.1 sec.6.2, 7",
     params: &PARAMS,
     thumbnail: (20, 0),
@@ -81,11 +75,7 @@ impl Md {
             p.number("temperature"),
             p.number("seed") as u64,
         );
-        let cutoff = match p.choice("cutoff") {
-            "shifted" => Cutoff::Shifted,
-            "force_shifted" => Cutoff::ForceShifted,
-            _ => Cutoff::Truncated,
-        };
+        let cutoff = p.pick::<Cutoff>("cutoff");
         let rc = p.number("rc");
         let g = system.geometry();
         let problem = LjProblem::new(
@@ -100,7 +90,7 @@ impl Md {
             system,
             problem,
             integrator,
-            lrc: p.choice("lrc") == "on",
+            lrc: p.flag("lrc"),
             every: p.number("thermo_every") as u64,
             steps: 0,
             dt,
@@ -147,16 +137,22 @@ impl Scene for Md {
     fn observables(&self) -> Vec<Observable> {
         let t = self.now();
         vec![
-            Observable::legacy("atoms", "atoms N", self.system.atoms() as f64),
-            Observable::legacy("temperature", "temperature", t.temperature),
-            Observable::legacy("e_pair", "potential energy per atom", t.potential_per_atom),
-            Observable::legacy("ke", "kinetic energy per atom", t.kinetic_per_atom),
-            Observable::legacy("etotal", "total energy per atom", t.total_per_atom),
-            Observable::legacy("pressure", "pressure", t.pressure),
-            Observable::legacy(
+            Observable::count("atoms", "atoms N", self.system.atoms() as f64),
+            Observable::number("temperature", "temperature", t.temperature, "ε/k_B"),
+            Observable::number(
+                "e_pair",
+                "potential energy per atom",
+                t.potential_per_atom,
+                "ε",
+            ),
+            Observable::number("ke", "kinetic energy per atom", t.kinetic_per_atom, "ε"),
+            Observable::number("etotal", "total energy per atom", t.total_per_atom, "ε"),
+            Observable::number("pressure", "pressure", t.pressure, "ε/σ³"),
+            Observable::number(
                 "drift",
                 "total energy per atom since step 0",
                 t.total_per_atom - self.history[0].1.total_per_atom,
+                "ε",
             ),
         ]
     }
@@ -177,13 +173,11 @@ impl Scene for Md {
                 ]
             })
             .collect();
-        vec![Series {
-            name: "thermo".into(),
-            columns: ["step", "t", "temp", "e_pair", "ke", "etotal", "press"]
-                .map(String::from)
-                .to_vec(),
+        vec![Series::new(
+            "thermo",
+            &["step", "t", "temp", "e_pair", "ke", "etotal", "press"],
             rows,
-        }]
+        )]
     }
 
     fn figure(&self) -> Figure {
