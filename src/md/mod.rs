@@ -4,6 +4,7 @@
 //! chaining mesh, the HOC/LL linked lists, a Verlet list), and the
 //! thermodynamics as LAMMPS reports it.
 
+pub mod cost;
 pub mod dynamics;
 pub mod geometry;
 pub mod lattice;

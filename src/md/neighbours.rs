@@ -55,6 +55,29 @@ impl Forces {
     }
 }
 
+crate::choice_enum! {
+    /// The searches of notes sec.6.2.
+    pub enum Search {
+        AllPairs = ("all_pairs", "all pairs"),
+        ChainingMesh = ("chaining_mesh", "chaining mesh"),
+        LinkedList = ("linked_list", "linked lists (HOC/LL)"),
+        VerletList = ("verlet_list", "Verlet list"),
+    }
+}
+
+impl Search {
+    /// A fresh search: chaining-mesh cells of side at least `cell_factor`
+    /// rc, a Verlet list of radius rc + `skin`.
+    pub fn make(self, cell_factor: f64, skin: f64) -> Box<dyn NeighbourSearch> {
+        match self {
+            Search::AllPairs => Box::new(AllPairs),
+            Search::ChainingMesh => Box::new(ChainingMesh::new(cell_factor)),
+            Search::LinkedList => Box::new(LinkedList::default()),
+            Search::VerletList => Box::new(VerletList::new(skin)),
+        }
+    }
+}
+
 /// A way of finding the pairs within the cutoff.
 pub trait NeighbourSearch {
     fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces);

@@ -138,12 +138,13 @@ pub fn digest() -> String {
             }
             let mut run = Run::new(spec, p);
             run.advance(*steps);
-            // A clock that advances 1 ms per reading: the sweeps run in one
-            // slice, and timings are counts of readings, the same on every
-            // target, so nothing that depends on wall time enters the digest.
+            // A clock that advances 10 ms per reading: the sweeps run in
+            // one slice, every timing batch ends at once, and timings are
+            // counts of readings, the same on every target, so nothing that
+            // depends on wall time enters the digest.
             let ticks = std::cell::Cell::new(0.0);
             run.finish_work(&|| {
-                ticks.set(ticks.get() + 1.0);
+                ticks.set(ticks.get() + 10.0);
                 ticks.get()
             });
             let cells: Vec<f64> = run

@@ -1,9 +1,12 @@
 //! The neighbours scene's figure: the gas with the cells and a picked
 //! atom's candidates, and the measured cost against N.
 
-use super::cost::SIZES;
-use super::{Neighbours, METHODS};
+use super::Neighbours;
+use crate::md::cost::{BATCH_MS, SIZES};
+use crate::md::neighbours::Search;
+use crate::render::range::decades;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::work::Sliced;
 
 pub fn build(s: &Neighbours) -> Figure {
     Figure {
@@ -17,12 +20,15 @@ fn gas(s: &Neighbours) -> Panel {
     let rc = s.problem.lj.rc;
     let me = (pos[2 * s.atom], pos[2 * s.atom + 1]);
     let mut items = Vec::new();
+    let g = &s.problem.geometry;
     let near = |p: &[f64], r: f64| {
-        let dx = p[0] - me.0 - lx * ((p[0] - me.0) / lx).round();
-        let dy = p[1] - me.1 - ly * ((p[1] - me.1) / ly).round();
+        let (dx, dy) = (
+            g.minimum_image(0, p[0] - me.0),
+            g.minimum_image(1, p[1] - me.1),
+        );
         dx * dx + dy * dy < r * r
     };
-    if let Some(c) = s.cells().filter(|_| s.method != "all_pairs") {
+    if let Some(c) = s.cells().filter(|_| s.method != Search::AllPairs) {
         let (sx, sy) = (c.side[0], c.side[1]);
         let mut grid = Vec::new();
         for i in 0..=c.m[0] {
@@ -110,12 +116,12 @@ fn gas(s: &Neighbours) -> Panel {
         title: format!(
             "{} atoms, {}; step {}",
             s.system.atoms(),
-            s.method.replace('_', " "),
+            s.method.label(),
             s.steps
         ),
         frame: [0.0, 0.0, 0.55, 1.0],
-        x: Axis::linear("x", 0.0, lx),
-        y: Axis::linear("y", 0.0, ly),
+        x: Axis::linear("x (σ)", 0.0, lx),
+        y: Axis::linear("y (σ)", 0.0, ly),
         equal_aspect: true,
         mesh: false,
         items,
@@ -127,7 +133,8 @@ fn cost(s: &Neighbours) -> Panel {
     let xs: Vec<f64> = SIZES.iter().map(|n| log10(*n as f64)).collect();
     let mut items = Vec::new();
     let mut ys = Vec::new();
-    for (m, (_, label)) in METHODS.iter().enumerate() {
+    for (m, search) in Search::ALL.iter().enumerate() {
+        let label = search.label();
         let pts: Vec<(f64, f64)> = xs
             .iter()
             .zip(&s.cost.ms[m])
@@ -147,19 +154,7 @@ fn cost(s: &Neighbours) -> Panel {
             label: Some(label.to_string()),
         });
     }
-    let finite: Vec<f64> = ys.iter().copied().filter(|v| v.is_finite()).collect();
-    let (lo, hi) = if finite.is_empty() {
-        (-3.0, 1.0)
-    } else {
-        (
-            finite.iter().copied().fold(f64::INFINITY, f64::min).floor(),
-            finite
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max)
-                .ceil(),
-        )
-    };
+    let (lo, hi) = decades(ys, f64::NEG_INFINITY, (-3.0, 1.0));
     // Slopes 2 and 1 through the lower left corner.
     let (x0, x1) = (xs[0], xs[xs.len() - 1]);
     for (slope, label) in [(2.0, "slope 2"), (1.0, "slope 1")] {
@@ -170,14 +165,16 @@ fn cost(s: &Neighbours) -> Panel {
             label: Some(label.into()),
         });
     }
-    let note = if s.cost.progress() < 1.0 {
-        format!(" (measuring: {:.0}%)", 100.0 * s.cost.progress())
-    } else {
+    let note = if s.cost.done() {
         String::new()
+    } else {
+        format!(" (measuring: {:.0}%)", 100.0 * s.cost.progress())
     };
     Panel {
         id: "cost",
-        title: format!("time per force evaluation against N, measured here{note}"),
+        title: format!(
+            "time per force evaluation against N, measured here in batches of {BATCH_MS} ms{note}"
+        ),
         frame: [0.55, 0.0, 1.0, 1.0],
         x: Axis::log10("N", x0 - 0.1, x1 + 0.1),
         y: Axis::log10("ms", lo, hi.max(lo + 1.0)),

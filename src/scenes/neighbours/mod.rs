@@ -4,27 +4,20 @@
 //! step are counted next to the notes' estimates; and the cost of a force
 //! evaluation is measured as N grows, for every method.
 
-mod cost;
 mod figure;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
+use crate::md::cost::{CostSweep, SIZES};
 use crate::md::dynamics::LjProblem;
 use crate::md::geometry::Cells;
 use crate::md::lattice::{gas_2d, gas_2d_geometry};
-use crate::md::neighbours::{AllPairs, ChainingMesh, LinkedList, NeighbourSearch, VerletList};
+use crate::md::neighbours::Search;
 use crate::md::thermo::thermo_of;
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
-use cost::CostSweep;
-
-const METHODS: &[(&str, &str)] = &[
-    ("all_pairs", "all pairs"),
-    ("chaining_mesh", "chaining mesh"),
-    ("linked_list", "linked lists (HOC/LL)"),
-    ("verlet_list", "Verlet list"),
-];
+use crate::work::slice;
 
 static PARAMS: [ParamSpec; 10] = [
     ParamSpec::integer("n", "atoms N", "400", 16.0, 20000.0)
@@ -35,7 +28,7 @@ static PARAMS: [ParamSpec; 10] = [
         .help("Initial temperature (2-D: 2N - 2 degrees of freedom)."),
     ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 4.0)
         .help("The Lennard-Jones cutoff (energy-shifted)."),
-    ParamSpec::choice("method", "method", "chaining_mesh", METHODS)
+    ParamSpec::choice("method", "method", "chaining_mesh", &Search::OPTIONS)
         .help("How the pairs within rc are found."),
     ParamSpec::number("cell_factor", "cell size / rc", "1", 1.0, 3.0)
         .help("Chaining-mesh cells of side at least this times rc."),
@@ -56,8 +49,8 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "neighbours",
     title: "Neighbour search",
     lesson: "All pairs against the chaining mesh and linked lists (HOC/LL): pair tests counted and timed as N grows.",
-    try_this: "",
-    units: "",
+    try_this: "Click an atom: its 9 cells are shaded, and only the atoms in them are tested against it. Compare the pair tests with the notes' N(N-1)/2 and 4.5 N²/(M1 M2) as you switch methods, and read the measured cost against N: slope 2 for all pairs, 1 for the cells.",
+    units: "Lennard-Jones reduced units in 2-D: lengths in σ, energies in ε, temperature in ε/k_B, pressure in ε/σ² (m = σ = ε = k_B = 1); times in milliseconds of this machine.",
     notes: "ch.1 sec.6.2",
     params: &PARAMS,
     thumbnail: (20, 0),
@@ -69,20 +62,11 @@ pub const SPEC: SceneSpec = SceneSpec {
     build: |p| Box::new(Neighbours::new(p)),
 };
 
-pub fn search(method: &str, cell_factor: f64, skin: f64) -> Box<dyn NeighbourSearch> {
-    match method {
-        "all_pairs" => Box::new(AllPairs),
-        "linked_list" => Box::new(LinkedList::default()),
-        "verlet_list" => Box::new(VerletList::new(skin)),
-        _ => Box::new(ChainingMesh::new(cell_factor)),
-    }
-}
-
 pub struct Neighbours {
     system: System,
     problem: LjProblem,
     integrator: VelocityVerlet,
-    method: String,
+    method: Search,
     cell_factor: f64,
     atom: usize,
     steps: u64,
@@ -98,10 +82,10 @@ impl Neighbours {
             p.number("seed") as u64,
         );
         let lj = LennardJones::new(p.number("rc"), Cutoff::Shifted);
-        let method = p.choice("method").to_string();
+        let method = p.pick::<Search>("method");
         let cell_factor = p.number("cell_factor");
         let g = system.geometry();
-        let problem = LjProblem::new(g, lj, search(&method, cell_factor, p.number("skin")));
+        let problem = LjProblem::new(g, lj, method.make(cell_factor, p.number("skin")));
         let mut integrator = VelocityVerlet::default();
         // The lattice start is never a collision; a failed start shows at the first step.
         let _ = integrator.start(&problem, &system.x, &system.v, p.number("dt"));
@@ -133,10 +117,9 @@ impl Neighbours {
     }
 
     fn cells(&self) -> Option<Cells> {
-        let factor = if self.method == "chaining_mesh" {
-            self.cell_factor
-        } else {
-            1.0
+        let factor = match self.method {
+            Search::ChainingMesh => self.cell_factor,
+            Search::AllPairs | Search::LinkedList | Search::VerletList => 1.0,
         };
         Cells::new(&self.problem.geometry, factor * self.problem.lj.rc)
     }
@@ -155,7 +138,22 @@ impl Scene for Neighbours {
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        self.cost.work(clock, budget_ms)
+        slice(&mut self.cost, clock, budget_ms)
+    }
+
+    fn work_label(&self) -> &'static str {
+        "timing a force evaluation at each N"
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        if self.method != Search::ChainingMesh {
+            out.push(("cell_factor", "only the chaining mesh takes a cell size"));
+        }
+        if self.method != Search::VerletList {
+            out.push(("skin", "only the Verlet list has a skin"));
+        }
+        out
     }
 
     fn observables(&self) -> Vec<Observable> {
@@ -164,38 +162,63 @@ impl Scene for Neighbours {
         let t = thermo_of(2, self.system.volume(), v, last.energy, last.virial);
         let n = self.system.atoms() as f64;
         let mut out = vec![
-            Observable::legacy(
+            Observable::count(
                 "pair_tests",
                 "pair tests in the last force evaluation",
                 last.pair_tests as f64,
             ),
-            Observable::legacy(
+            Observable::count(
                 "all_pairs_formula",
                 "all pairs: N(N-1)/2",
                 n * (n - 1.0) / 2.0,
             ),
         ];
-        if let Some(c) = self.cells() {
-            let m2 = (c.m[0] * c.m[1]) as f64;
-            out.push(Observable::legacy("cells", "chaining-mesh cells M1 M2", m2));
-            out.push(Observable::legacy(
-                "mesh_formula",
-                "chaining mesh with Newton's 3rd law: 4.5 N^2 / (M1 M2) (2-D form of 13.5 N^2/M^3)",
-                4.5 * n * n / m2,
-            ));
-        }
+        let cells = self.cells();
+        let m2 = cells.as_ref().map(|c| (c.m[0] * c.m[1]) as f64);
+        let no_mesh = "none: the box holds fewer than 3 cells of side rc per axis (the search falls back to all pairs)";
+        out.push(Observable::maybe(
+            "cells",
+            "chaining-mesh cells M1 M2",
+            m2,
+            "",
+            no_mesh,
+        ));
+        out.push(Observable::maybe(
+            "mesh_formula",
+            "chaining mesh with Newton's 3rd law: 4.5 N^2 / (M1 M2) (2-D form of 13.5 N^2/M^3)",
+            m2.map(|m2| 4.5 * n * n / m2),
+            "",
+            no_mesh,
+        ));
         out.extend([
-            Observable::legacy("temperature", "temperature", t.temperature),
-            Observable::legacy("energy_per_atom", "total energy per atom", t.total_per_atom),
-            Observable::legacy("pressure", "pressure", t.pressure),
-            Observable::legacy("atoms", "atoms N", n),
-            Observable::legacy("cost_progress", "cost sweep progress", self.cost.progress()),
+            Observable::number("temperature", "temperature", t.temperature, "ε/k_B"),
+            Observable::number(
+                "energy_per_atom",
+                "total energy per atom",
+                t.total_per_atom,
+                "ε",
+            ),
+            Observable::number("pressure", "pressure", t.pressure, "ε/σ²"),
+            Observable::count("atoms", "atoms N", n),
+            Observable::count(
+                "cost_progress",
+                "cost sweep progress (fraction done)",
+                crate::work::Sliced::progress(&self.cost),
+            ),
         ]);
         out
     }
 
     fn series(&self) -> Vec<Series> {
-        vec![self.cost.series()]
+        let n: Vec<f64> = SIZES.iter().map(|&n| n as f64).collect();
+        let names = Search::ALL.map(Search::name);
+        vec![Series::wide(
+            "cost",
+            &[("n", &n)],
+            &names,
+            &["ms"],
+            |m, k, _| self.cost.ms[m][k],
+        )]
     }
 
     fn figure(&self) -> Figure {
