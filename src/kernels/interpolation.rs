@@ -3,53 +3,23 @@
 //! < -1/2, -1/2 <= u < 1/2, 1/2 <= u < 3/2), which makes the weights of a
 //! point sum to one even where it sits exactly at a discontinuity.
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kernel {
-    /// Nearest grid point, m = 1 (eq. 52).
-    Ngp,
-    /// The witch hat, m = 2 (eq. 53).
-    Linear,
-    /// The three-point quadratic of eq. 54, m = 3 (Lambda2).
-    Lambda2,
-    /// Monaghan's M4' (1985), m = 3, C1.
-    M4Prime,
-    /// M6', m = 5.
-    M6Prime,
+crate::choice_enum! {
+    /// The interpolation kernels of notes sec.2.3.
+    pub enum Kernel {
+        /// Nearest grid point, m = 1 (eq. 52).
+        Ngp = ("ngp", "NGP (m = 1)"),
+        /// The witch hat, m = 2 (eq. 53).
+        Linear = ("linear", "linear (m = 2)"),
+        /// The three-point quadratic of eq. 54, m = 3 (Lambda2).
+        Lambda2 = ("lambda2", "Λ2 quadratic (m = 3)"),
+        /// Monaghan's M4' (1985), m = 3, C1.
+        M4Prime = ("m4_prime", "M4' (m = 3)"),
+        /// M6', m = 5.
+        M6Prime = ("m6_prime", "M6' (m = 5)"),
+    }
 }
 
 impl Kernel {
-    pub const ALL: [Kernel; 5] = [
-        Kernel::Ngp,
-        Kernel::Linear,
-        Kernel::Lambda2,
-        Kernel::M4Prime,
-        Kernel::M6Prime,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Kernel::Ngp => "ngp",
-            Kernel::Linear => "linear",
-            Kernel::Lambda2 => "lambda2",
-            Kernel::M4Prime => "m4_prime",
-            Kernel::M6Prime => "m6_prime",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Kernel::Ngp => "NGP (m = 1)",
-            Kernel::Linear => "linear (m = 2)",
-            Kernel::Lambda2 => "Λ2 quadratic (m = 3)",
-            Kernel::M4Prime => "M4' (m = 3)",
-            Kernel::M6Prime => "M6' (m = 5)",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Kernel> {
-        Kernel::ALL.into_iter().find(|k| k.name() == name)
-    }
-
     /// Moments conserved: sum_j (x - j)^k W(x - j) = delta_k0 for k < m.
     pub fn moments(self) -> u32 {
         match self {
@@ -105,7 +75,8 @@ pub fn linear(u: f64) -> f64 {
     (1.0 - u.abs()).max(0.0)
 }
 
-/// Eq. 54 (REFERENCE.md: 1 - u^2 inside, (1 - |u|)(2 - |u|)/2 outside).
+/// Eq. 54 (docs/REFERENCE.md, "Interpolation kernels": 1 - u^2 inside,
+/// (1 - |u|)(2 - |u|)/2 outside).
 pub fn lambda2(u: f64) -> f64 {
     if (-0.5..0.5).contains(&u) {
         1.0 - u * u
@@ -117,7 +88,7 @@ pub fn lambda2(u: f64) -> f64 {
     }
 }
 
-/// Monaghan's M4' (REFERENCE.md).
+/// Monaghan's M4' (J. Comput. Phys. 60:253, 1985; docs/REFERENCE.md).
 pub fn m4_prime(u: f64) -> f64 {
     let a = u.abs();
     if a < 1.0 {
@@ -129,7 +100,7 @@ pub fn m4_prime(u: f64) -> f64 {
     }
 }
 
-/// M6' (REFERENCE.md).
+/// M6' (docs/REFERENCE.md, "Interpolation kernels").
 pub fn m6_prime(u: f64) -> f64 {
     let a = u.abs();
     if a < 1.0 {

@@ -5,6 +5,7 @@
 pub mod approximation;
 pub mod interpolation;
 pub mod mollifier;
+pub mod sweep;
 
 pub use interpolation::Kernel;
 pub use mollifier::{Convention, Mollifier};

@@ -1,18 +1,20 @@
 //! Mollifiers zeta(rho), rho = |x| / eps, and zeta_eps(x) = eps^-d zeta(rho)
 //! (notes sec.2.2.1). Two normalisations of the Gaussian family are in use:
 //! the notes' (2 pi)^(-d/2) e^(-rho^2/2), and pi^(-d/2) e^(-rho^2)
-//! (REFERENCE.md); a scene says which one it draws.
+//! (docs/REFERENCE.md, "Mollifiers"); a scene says which one it draws.
 
 use std::f64::consts::PI;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Mollifier {
-    /// Order r = 2.
-    Gaussian,
-    /// Order r = 4: (d + 2 - rho^2)/2 times the Gaussian (notes' table).
-    HighOrderGaussian,
-    /// 2 (2 - rho^2) / (pi (1 + rho^2)^4), two dimensions only, r = 3.
-    Algebraic,
+crate::choice_enum! {
+    /// The mollifiers of notes sec.2.2.1.
+    pub enum Mollifier {
+        /// Order r = 2.
+        Gaussian = ("gaussian", "Gaussian (r = 2)"),
+        /// Order r = 4: (d + 2 - rho^2)/2 times the Gaussian (notes' table).
+        HighOrderGaussian = ("high_order_gaussian", "high-order Gaussian (r = 4)"),
+        /// 2 (2 - rho^2) / (pi (1 + rho^2)^4), two dimensions only, r = 3.
+        Algebraic = ("algebraic", "algebraic (r = 3, 2-D only)"),
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -29,14 +31,6 @@ impl Mollifier {
             Mollifier::Gaussian => 2,
             Mollifier::HighOrderGaussian => 4,
             Mollifier::Algebraic => 3,
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Mollifier::Gaussian => "gaussian",
-            Mollifier::HighOrderGaussian => "high_order_gaussian",
-            Mollifier::Algebraic => "algebraic",
         }
     }
 

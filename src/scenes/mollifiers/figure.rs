@@ -1,11 +1,16 @@
 //! The mollifiers scene's figure: the approximation, its error, and the
 //! error sweep of eq. 46.
 
-use super::{Mollifiers, RATIOS, SWEEP_EPS, WINDOW};
+use super::Mollifiers;
 use crate::kernels::approximation::{
-    l2_error_1d, particles_1d, particles_2d, smoothed_1d, smoothed_2d,
+    particles_1d, probe_grid, smoothed_1d, smoothed_lattice_2d, Smoothing,
 };
-use crate::render::{field_cells, finite_range, log10, Axis, Figure, Item, Panel, Rgba};
+use crate::kernels::sweep::TestFunction;
+use crate::kernels::sweep::{RATIOS, SWEEP_EPS, WINDOW};
+use crate::render::range::decades;
+use crate::render::{
+    field_cells, finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba,
+};
 use crate::scenes::Series;
 
 /// Probe points of the 1-D curves and of each side of the 2-D grid.
@@ -22,59 +27,42 @@ pub fn build(s: &Mollifiers) -> Figure {
     Figure { panels }
 }
 
-/// (x, exact, smoothed) along [-2, 2].
-fn profile(s: &Mollifiers) -> Vec<(f64, f64, f64)> {
-    let particles = particles_1d(&s.u, s.h, 2.0 + 8.0 * s.smoothing.eps + 2.0 * s.h);
-    (0..PROBES_1D)
-        .map(|i| {
-            let x = -2.0 + 4.0 * (i as f64 + 0.5) / PROBES_1D as f64;
-            (x, (s.u)(x), smoothed_1d(&particles, s.smoothing, x))
-        })
-        .collect()
+/// What the figure draws, computed once when the scene is built: the 1-D
+/// profile (x, exact, smoothed) along [-2, 2], and in 2-D the exact and
+/// smoothed values on the probe grid over [-1.5, 1.5]^2.
+pub struct Picture {
+    profile: Vec<(f64, f64, f64)>,
+    field: Option<(Vec<f64>, Vec<f64>)>,
 }
 
-/// Exact and smoothed values on the 2-D probe grid over [-1.5, 1.5]^2.
-fn field(s: &Mollifiers) -> (Vec<f64>, Vec<f64>) {
-    let u2 = |x: f64, y: f64| (s.u)(libm::hypot(x, y));
-    let particles = particles_2d(&u2, s.h, WINDOW + 8.0 * s.smoothing.eps + 2.0 * s.h);
-    let d = 2.0 * WINDOW / PROBES_2D as f64;
-    let (mut exact, mut approx) = (Vec::new(), Vec::new());
-    for j in 0..PROBES_2D {
-        for i in 0..PROBES_2D {
-            let (x, y) = (
-                -WINDOW + (i as f64 + 0.5) * d,
-                -WINDOW + (j as f64 + 0.5) * d,
-            );
-            exact.push(u2(x, y));
-            approx.push(smoothed_2d(&particles, s.smoothing, x, y));
-        }
+impl Picture {
+    pub fn new(u: TestFunction, smoothing: Smoothing, h: f64, dimension: u32) -> Self {
+        let f = |x: f64| u.at(x);
+        let particles = particles_1d(&f, h, 2.0 + 8.0 * smoothing.eps + 2.0 * h);
+        let profile = (0..PROBES_1D)
+            .map(|i| {
+                let x = -2.0 + 4.0 * (i as f64 + 0.5) / PROBES_1D as f64;
+                (x, f(x), smoothed_1d(&particles, smoothing, x))
+            })
+            .collect();
+        let u2 = |x: f64, y: f64| u.radial(x, y);
+        let field = (dimension == 2).then(|| {
+            probe_grid(WINDOW, PROBES_2D)
+                .map(|p| (u2(p.0, p.1), smoothed_lattice_2d(&u2, smoothing, h, p)))
+                .unzip()
+        });
+        Picture { profile, field }
     }
-    (exact, approx)
 }
 
-/// The L2 error at the current h and eps (over [-1.5, 1.5]^d).
-pub fn current_error(s: &Mollifiers) -> f64 {
-    if s.dimension == 2 {
-        let (exact, approx) = field(s);
-        let d = 2.0 * WINDOW / PROBES_2D as f64;
-        libm::sqrt(
-            exact
-                .iter()
-                .zip(&approx)
-                .map(|(e, a)| (a - e).powi(2))
-                .sum::<f64>()
-                * d
-                * d,
-        )
-    } else {
-        l2_error_1d(&s.u, s.smoothing, s.h, WINDOW, 300)
-    }
+fn profile(s: &Mollifiers) -> &[(f64, f64, f64)] {
+    &s.picture.profile
 }
 
 pub fn profile_series(s: &Mollifiers) -> Series {
     let rows = profile(s)
-        .into_iter()
-        .map(|(x, e, a)| vec![x, e, a, a - e])
+        .iter()
+        .map(|&(x, e, a)| vec![x, e, a, a - e])
         .collect();
     Series {
         name: "profile".into(),
@@ -87,7 +75,7 @@ pub fn profile_series(s: &Mollifiers) -> Series {
 
 fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
     let prof = profile(s);
-    let points: Vec<(f64, f64)> = particles_1d(&s.u, s.h, 2.0)
+    let points: Vec<(f64, f64)> = particles_1d(&|x| s.u.at(x), s.h, 2.0)
         .into_iter()
         .map(|(x, w)| (x, w / s.h))
         .collect();
@@ -155,12 +143,14 @@ fn curve_panels(s: &Mollifiers) -> Vec<Panel> {
 }
 
 fn field_panels(s: &Mollifiers) -> Vec<Panel> {
-    let (exact, approx) = field(s);
+    let Some((exact, approx)) = &s.picture.field else {
+        return curve_panels(s);
+    };
     let d = 2.0 * WINDOW / PROBES_2D as f64;
     let c = -WINDOW + d / 2.0;
-    let errors: Vec<f64> = approx.iter().zip(&exact).map(|(a, e)| a - e).collect();
+    let errors: Vec<f64> = approx.iter().zip(exact).map(|(a, e)| a - e).collect();
     let emax = errors.iter().fold(1e-300_f64, |m, e| m.max(e.abs()));
-    let panel = |id, title: String, frame, items| Panel {
+    let panel = |id, title: String, frame, items, (label, max): (&str, f64)| Panel {
         id,
         title,
         frame,
@@ -169,7 +159,13 @@ fn field_panels(s: &Mollifiers) -> Vec<Panel> {
         equal_aspect: true,
         mesh: true,
         items,
-        ..Panel::default()
+        colorbar: Some(ColorScale {
+            label: label.into(),
+            min: -max,
+            max,
+            map: ColorMap::Diverging,
+            log10: false,
+        }),
     };
     vec![
         panel(
@@ -179,13 +175,15 @@ fn field_panels(s: &Mollifiers) -> Vec<Panel> {
                 s.h, s.smoothing.eps
             ),
             [0.0, 0.0, 0.3, 1.0],
-            field_cells(&approx, (PROBES_2D, PROBES_2D), (c, c, d, d), 1.0),
+            field_cells(approx, (PROBES_2D, PROBES_2D), (c, c, d, d), 1.0),
+            ("u_h,eps", 1.0),
         ),
         panel(
             "error",
             format!("error (red +, blue -), max {emax:.2e}"),
             [0.3, 0.0, 0.6, 1.0],
             field_cells(&errors, (PROBES_2D, PROBES_2D), (c, c, d, d), emax),
+            ("u_h,eps - u", emax),
         ),
     ]
 }
@@ -197,7 +195,7 @@ fn sweep(s: &Mollifiers) -> Panel {
     for (r, ratio) in RATIOS.iter().enumerate() {
         let pts: Vec<(f64, f64)> = xs
             .iter()
-            .zip(&s.sweep[r])
+            .zip(&s.sweep.errors[r])
             .map(|(x, e)| (*x, log10(*e)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
@@ -215,8 +213,8 @@ fn sweep(s: &Mollifiers) -> Panel {
         });
     }
     // C1 eps^r through the overlapping curve at eps = 0.125: the smoothing term of eq. 46.
-    let order = s.sweep_smoothing(1.0).mollifier.order() as f64;
-    if let Some(e0) = s.sweep[0].get(4).copied().filter(|e| e.is_finite()) {
+    let order = s.smoothing.mollifier.order() as f64;
+    if let Some(e0) = s.sweep.errors[0].get(4).copied().filter(|e| e.is_finite()) {
         let line = |x: f64| log10(e0) + order * (x - log10(0.125));
         items.push(Item::Line {
             points: vec![
@@ -228,10 +226,8 @@ fn sweep(s: &Mollifiers) -> Panel {
             label: Some(format!("C1 eps^{order} (eq. 46)")),
         });
     }
-    let (lo, hi) = finite_range(ys.iter().copied())
-        .map_or((-8.0, 0.0), |(lo, hi)| (lo.floor() - 0.5, hi.ceil() + 0.5));
-    let done = s.next >= RATIOS.len() * SWEEP_EPS.len();
-    let note = if done {
+    let (lo, hi) = decades(ys.iter().copied(), f64::NEG_INFINITY, (-8.0, 0.0));
+    let note = if s.sweep.done() {
         String::new()
     } else {
         " (computing)".into()
@@ -239,12 +235,13 @@ fn sweep(s: &Mollifiers) -> Panel {
     Panel {
         id: "sweep",
         title: format!(
-            "L2 error against eps, 1-D, {}{note}",
-            s.sweep_smoothing(1.0).mollifier.name()
+            "L2 error against eps, {}-D, {}{note}",
+            s.sweep.dimension(),
+            s.smoothing.mollifier.label()
         ),
         frame: [0.6, 0.0, 1.0, 1.0],
         x: Axis::log10("eps", xs[xs.len() - 1] - 0.1, xs[0] + 0.1),
-        y: Axis::log10("L2 error", lo, hi),
+        y: Axis::log10("L2 error", lo - 0.5, hi + 0.5),
         equal_aspect: false,
         mesh: true,
         items,

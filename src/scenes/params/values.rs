@@ -97,6 +97,15 @@ impl Params {
         }
     }
 
+    /// Sets a choice the scene corrected to option `name` (one of its
+    /// declared options). Panics on an undeclared parameter.
+    pub fn correct_choice(&mut self, param: &str, name: &str) {
+        match self.index(param).map(|i| &mut self.values[i]) {
+            Some(Value::Choice(v)) => *v = name.to_string(),
+            other => panic!("parameter {param} is not a declared choice: {other:?}"),
+        }
+    }
+
     /// Sets one parameter from raw text: `Ok(Some(note))` if it was clamped.
     pub fn set_raw(&mut self, name: &str, raw: &str) -> Result<Option<String>, ParamError> {
         let Some(i) = self.index(name) else {
