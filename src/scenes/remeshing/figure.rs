@@ -1,39 +1,19 @@
 //! The remeshing scene's figure: the kernels and moment sums, or the flow
 //! experiment (field and particles, error, moments).
 
-use super::beale_view::BealeView;
-use super::{Record, Remeshing};
-use crate::kernels::interpolation::moment_sum;
+use super::readings::moment_series;
+use super::{beale_figure, Remeshing, View};
 use crate::kernels::Kernel;
-use crate::render::{field_cells, finite_range, log10, Axis, Figure, Item, Panel, Rgba};
-use crate::scenes::Series;
+use crate::remeshing::experiment::{Record, HALF};
+use crate::render::{field_cells, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba};
 
 pub fn build(s: &Remeshing) -> Figure {
-    let panels = match (&s.beale, s.view.as_str()) {
-        (Some(b), _) => beale_panels(b),
-        (None, "kernels") => kernel_panels(s.kernel),
-        _ => flow_panels(s),
+    let panels = match (&s.beale, s.view) {
+        (Some(b), _) => beale_figure::panels(b),
+        (None, View::Kernels) => kernel_panels(s.kernel),
+        (None, View::Flow | View::Beale) => flow_panels(s),
     };
     Figure { panels }
-}
-
-/// S_k(x) for k = 0..4 over x in [0, 1].
-pub fn moment_series(kernel: Kernel) -> Series {
-    let rows = (0..=200)
-        .map(|i| {
-            let x = i as f64 / 200.0;
-            std::iter::once(x)
-                .chain((0..5).map(|k| moment_sum(kernel, x, k)))
-                .collect()
-        })
-        .collect();
-    Series {
-        name: "moments".into(),
-        columns: ["x", "S0", "S1", "S2", "S3", "S4"]
-            .map(String::from)
-            .to_vec(),
-        rows,
-    }
 }
 
 fn kernel_panels(selected: Kernel) -> Vec<Panel> {
@@ -94,6 +74,8 @@ fn kernel_panels(selected: Kernel) -> Vec<Panel> {
 }
 
 fn flow_panels(s: &Remeshing) -> Vec<Panel> {
+    let kernel = s.kernel;
+    let s = &s.flow;
     let n = s.grid.n;
     let h = s.grid.h;
     let field = s.mesh_field();
@@ -113,16 +95,22 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
         size: 1,
         label: Some("particles".into()),
     });
-    let square = |id, title: String, frame, items| Panel {
+    let square = |id, title: String, frame, items, (label, max): (&str, f64)| Panel {
         id,
         title,
         frame,
-        x: Axis::linear("x", -super::HALF, super::HALF),
-        y: Axis::linear("y", -super::HALF, super::HALF),
+        x: Axis::linear("x", -HALF, HALF),
+        y: Axis::linear("y", -HALF, HALF),
         equal_aspect: true,
         mesh: true,
         items,
-        ..Panel::default()
+        colorbar: Some(ColorScale {
+            label: label.into(),
+            min: -max,
+            max,
+            map: ColorMap::Diverging,
+            log10: false,
+        }),
     };
     let every = if s.every == 0 {
         "never remeshed".to_string()
@@ -142,17 +130,19 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
             format!(
                 "field on the mesh, t = {:.2}, {} ({})",
                 s.t(),
-                s.kernel.label(),
+                kernel.label(),
                 every
             ),
             [0.0, 0.0, 0.36, 1.0],
             items,
+            ("field", 1.0),
         ),
         square(
             "error",
             format!("error, max {emax:.1e}"),
             [0.36, 0.0, 0.68, 1.0],
             field_cells(&errors, (n, n), (origin, origin, h, h), emax),
+            ("error", emax),
         ),
         Panel {
             id: "history",
@@ -191,111 +181,4 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
             ..Panel::default()
         },
     ]
-}
-
-/// The beale view: the residual against iterations, the strengths of both
-/// methods, and how well each reproduces the smoothed field.
-fn beale_panels(b: &BealeView) -> Vec<Panel> {
-    let history: Vec<(f64, f64)> = b
-        .beale
-        .history
-        .iter()
-        .enumerate()
-        .map(|(k, r)| (k as f64, log10(*r)))
-        .collect();
-    let (lo, hi) = log_range(history.iter().map(|p| p.1));
-    let residual = Panel {
-        id: "residual",
-        title: format!(
-            "Beale's iteration at eps = {:.3}: max_p |u~(x_p) - u(x_p)|",
-            b.eps
-        ),
-        frame: [0.0, 0.0, 0.48, 0.5],
-        x: Axis::linear("iteration", 0.0, (history.len() as f64).max(1.0)),
-        y: Axis::log10("residual", lo, hi),
-        equal_aspect: false,
-        mesh: true,
-        items: vec![Item::Line {
-            points: history,
-            color: Rgba::palette(1),
-            width: 2,
-            label: Some(format!("{} iterations", b.beale.iterations)),
-        }],
-        ..Panel::default()
-    };
-    let per_volume = |x: f64, g: f64| (x, g / (b.new_x[1] - b.new_x[0]));
-    // The old particles' own volumes differ; their value is u(x) itself.
-    let old_values: Vec<(f64, f64)> = b.old.iter().map(|&(x, _)| (x, libm::exp(-x * x))).collect();
-    let line = |strengths: &[f64], color: usize, label: &str| Item::Line {
-        points: b
-            .new_x
-            .iter()
-            .zip(strengths)
-            .map(|(&x, &g)| per_volume(x, g))
-            .collect(),
-        color: Rgba::palette(color),
-        width: 2,
-        label: Some(label.into()),
-    };
-    let strengths = Panel {
-        id: "strengths",
-        title: "strengths per volume Γ/h at the new points".into(),
-        frame: [0.52, 0.0, 1.0, 0.5],
-        x: Axis::linear("x", -4.0, 4.0),
-        y: Axis::linear("Γ/h", -0.2, 1.2),
-        equal_aspect: false,
-        mesh: true,
-        items: vec![
-            Item::Markers {
-                points: old_values,
-                color: Rgba::GREY,
-                size: 2,
-                label: Some("distorted particles: u(x_q)".into()),
-            },
-            line(&b.beale.strengths, 1, "Beale"),
-            line(&b.remeshed, 0, "remeshed"),
-        ],
-        ..Panel::default()
-    };
-    let error = |field: &[f64]| -> Vec<(f64, f64)> {
-        b.new_x
-            .iter()
-            .zip(field.iter().zip(&b.target))
-            .map(|(&x, (f, t))| (x, log10((f - t).abs())))
-            .collect()
-    };
-    let (beale_error, remesh_error) = (error(&b.beale_field), error(&b.remesh_field));
-    let (lo, hi) = log_range(beale_error.iter().chain(&remesh_error).map(|p| p.1));
-    let field = Panel {
-        id: "field",
-        title: "what the new particles miss of the smoothed field u~".into(),
-        frame: [0.0, 0.55, 1.0, 1.0],
-        x: Axis::linear("x", -4.0, 4.0),
-        y: Axis::log10("|u~_new - u~_old|", lo, hi),
-        equal_aspect: false,
-        mesh: true,
-        items: vec![
-            Item::Line {
-                points: beale_error,
-                color: Rgba::palette(1),
-                width: 2,
-                label: Some("Beale".into()),
-            },
-            Item::Line {
-                points: remesh_error,
-                color: Rgba::palette(0),
-                width: 2,
-                label: Some("remeshed".into()),
-            },
-        ],
-        ..Panel::default()
-    };
-    vec![residual, strengths, field]
-}
-
-/// Whole decades around the finite values (a default when there are none).
-fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    finite_range(values).map_or((-16.0, 0.0), |(lo, hi)| {
-        (lo.floor(), hi.ceil().max(lo.floor() + 1.0))
-    })
 }

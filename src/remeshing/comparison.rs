@@ -1,15 +1,13 @@
-//! The remeshing scene's `beale` view (notes sec.2.3.1): one set of
+//! Beale's method against remeshing (notes sec.2.3.1): one set of
 //! distorted 1-D particles carried to a regular set twice, by Beale's
 //! iteration (strengths that reproduce the smoothed field at the new
-//! points) and by remeshing with the chosen kernel (eq. 49). Shown: the
-//! iteration's residual against its count, the strengths each method gives,
-//! and what each keeps of the mass; Beale's converges slowly and does not
-//! conserve sum Gamma, the notes' reasons to prefer remeshing.
+//! points) and by remeshing with a kernel (eq. 49). Beale's converges
+//! slowly and does not conserve sum Gamma, the notes' reasons to prefer
+//! remeshing.
 
+use super::beale::{beale_1d, BealeResult};
+use super::{remesh_1d, Grid};
 use crate::kernels::{Convention, Kernel, Mollifier};
-use crate::remeshing::beale::{beale_1d, BealeResult};
-use crate::remeshing::{remesh_1d, Grid};
-use crate::scenes::{Observable, Series};
 
 /// Particles on [-4, 4] with spacing h.
 const H: f64 = 0.1;
@@ -20,7 +18,7 @@ const DISTORTION: f64 = 0.35;
 /// Beale stops here or at the iteration cap.
 const TOLERANCE: f64 = 1e-12;
 
-pub struct BealeView {
+pub struct Comparison {
     /// The distorted particles (x, Gamma).
     pub old: Vec<(f64, f64)>,
     pub new_x: Vec<f64>,
@@ -48,7 +46,7 @@ fn smoothed(particles: &[(f64, f64)], at: &[f64], eps: f64) -> Vec<f64> {
         .collect()
 }
 
-impl BealeView {
+impl Comparison {
     /// eps = overlap h; Beale runs at most `cap` iterations.
     pub fn new(kernel: Kernel, overlap: f64, cap: u32) -> Self {
         let grid = Grid {
@@ -96,7 +94,7 @@ impl BealeView {
         let target = smoothed(&old, &new_x, eps);
         let beale_field = smoothed(&at_new(&beale.strengths), &new_x, eps);
         let remesh_field = smoothed(&at_new(&remeshed), &new_x, eps);
-        BealeView {
+        Comparison {
             old,
             new_x,
             eps,
@@ -125,77 +123,5 @@ impl BealeView {
             .zip(&self.target)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max)
-    }
-
-    pub fn observables(&self) -> Vec<Observable> {
-        vec![
-            Observable::legacy("eps", "mollifier radius eps", self.eps),
-            Observable::legacy(
-                "beale_iterations",
-                "Beale iterations",
-                self.beale.iterations as f64,
-            ),
-            Observable::legacy(
-                "beale_residual",
-                "Beale residual max|u~ - u|",
-                self.beale.residual,
-            ),
-            Observable::legacy(
-                "beale_mass_change",
-                "Beale: change of Σ Γ (relative)",
-                self.mass_change(&self.beale.strengths),
-            ),
-            Observable::legacy(
-                "remesh_mass_change",
-                "remeshing: change of Σ Γ (relative)",
-                self.mass_change(&self.remeshed),
-            ),
-            Observable::legacy(
-                "remesh_field_error",
-                "remeshing: max|u~_new - u~_old|",
-                self.field_error(&self.remesh_field),
-            ),
-        ]
-    }
-
-    pub fn series(&self) -> Vec<Series> {
-        vec![
-            Series {
-                name: "beale_residual".into(),
-                columns: ["iteration", "residual"].map(String::from).to_vec(),
-                rows: self
-                    .beale
-                    .history
-                    .iter()
-                    .enumerate()
-                    .map(|(k, r)| vec![k as f64, *r])
-                    .collect(),
-            },
-            Series {
-                name: "strengths".into(),
-                columns: [
-                    "x",
-                    "beale",
-                    "remeshed",
-                    "target_field",
-                    "beale_field",
-                    "remesh_field",
-                ]
-                .map(String::from)
-                .to_vec(),
-                rows: (0..self.new_x.len())
-                    .map(|p| {
-                        vec![
-                            self.new_x[p],
-                            self.beale.strengths[p],
-                            self.remeshed[p],
-                            self.target[p],
-                            self.beale_field[p],
-                            self.remesh_field[p],
-                        ]
-                    })
-                    .collect(),
-            },
-        ]
     }
 }

@@ -1,28 +1,21 @@
 //! Flows that distort a particle set, each with its exact flow map, so the
 //! only error the scene shows is the remeshing's.
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Flow {
-    /// Solid rotation, omega = 1.
-    Rotation,
-    /// Shear u = (y, 0).
-    Shear,
-    /// Strain u = (x/2, -y/2).
-    Strain,
-    /// A vortex omega(r) = 2 exp(-r^2 / 0.25): differential rotation winds the field up.
-    Vortex,
+crate::choice_enum! {
+    /// Flows with exact flow maps.
+    pub enum Flow {
+        /// Solid rotation, omega = 1.
+        Rotation = ("rotation", "solid rotation"),
+        /// Shear u = (y, 0).
+        Shear = ("shear", "shear"),
+        /// Strain u = (x/2, -y/2).
+        Strain = ("strain", "strain"),
+        /// A vortex omega(r) = 2 exp(-r^2 / 0.25): differential rotation winds the field up.
+        Vortex = ("vortex", "vortex (winds up)"),
+    }
 }
 
 impl Flow {
-    pub fn from_name(name: &str) -> Flow {
-        match name {
-            "shear" => Flow::Shear,
-            "strain" => Flow::Strain,
-            "vortex" => Flow::Vortex,
-            _ => Flow::Rotation,
-        }
-    }
-
     /// Where the flow carries (x, y) in time t (t < 0 runs it backwards).
     pub fn map(self, (x, y): (f64, f64), t: f64) -> (f64, f64) {
         match self {
