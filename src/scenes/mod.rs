@@ -45,11 +45,6 @@ impl Observable {
         }
     }
 
-    /// A bare number (transitional, until every scene names its units).
-    pub fn legacy(name: impl Into<String>, label: impl Into<String>, value: f64) -> Self {
-        Self::number(name, label, value, "")
-    }
-
     /// A number with its unit (missing if it is not finite).
     pub fn number(
         name: impl Into<String>,
