@@ -1,4 +1,4 @@
-//! The command-line contract of DESIGN.md: JSON shape, exit status 2 with a
+//! The command-line contract of README.md ("Command line"): JSON shape, exit status 2 with a
 //! one-line message naming the bad input, clamping reported in "notes",
 //! figures written as SVG and PNG.
 
@@ -427,12 +427,12 @@ fn md_prints_a_thermo_series_and_starts_at_the_lammps_lattice_values() {
     );
     let rows = thermo["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
-    // Step 0 of in.lj at N = 4,000 (REFERENCE.md): E_pair -6.7733681, P -5.0199732.
+    // Step 0 of in.lj at N = 4,000 (docs/REFERENCE.md): E_pair -6.7733681, P -5.0199732.
     assert!((rows[0][3].as_f64().unwrap() + 6.7733681).abs() < 5e-8);
     assert!((rows[0][6].as_f64().unwrap() + 5.0199732).abs() < 5e-8);
     let with_lrc = json(&["run", "md", "--set", "cells=10", "--set", "lrc=on"]);
     let e = with_lrc["observables"]["e_pair"].as_f64().unwrap();
-    // REFERENCE.md: U_lrc / N = (8/3) pi rho [1/(3 rc^9) - 1/rc^3].
+    // docs/REFERENCE.md: U_lrc / N = (8/3) pi rho [1/(3 rc^9) - 1/rc^3].
     let (rho, rc) = (0.8442_f64, 2.5_f64);
     let lrc =
         8.0 / 3.0 * std::f64::consts::PI * rho * (1.0 / (3.0 * rc.powi(9)) - 1.0 / rc.powi(3));

@@ -1,5 +1,5 @@
 //! The integrator library against its declarations and the notes' claims
-//! (REFERENCE.md "Global orders to measure"; notes ch.1 sec.3-7).
+//! (docs/REFERENCE.md "Global orders to measure"; notes ch.1 sec.3-7).
 
 use particle_lab::experiments::*;
 use particle_lab::integrators::{Counted, Evals, Integrator, Problem, Scheme, StepError};

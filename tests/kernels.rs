@@ -1,4 +1,4 @@
-//! Kernels, mollifiers and remeshing against REFERENCE.md ("Interpolation
+//! Kernels, mollifiers and remeshing against docs/REFERENCE.md ("Interpolation
 //! (remeshing) kernels", "Mollifiers") and the notes' eqs. 46, 49, 51.
 
 use particle_lab::kernels::approximation::{l2_error_1d, Smoothing};
@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 
 #[test]
 fn kernel_values_match_the_reference_table() {
-    // REFERENCE.md table at u = 0, 0.25, 0.5, 1, 1.5, 2.5.
+    // docs/REFERENCE.md table at u = 0, 0.25, 0.5, 1, 1.5, 2.5.
     let rows: [(Kernel, [f64; 6]); 2] = [
         (Kernel::M4Prime, [1.0, 0.8671875, 0.5625, 0.0, -0.0625, 0.0]),
         (
@@ -81,7 +81,7 @@ fn every_kernel_conserves_its_moments_and_the_next_one_fails() {
             }
         }
     }
-    // REFERENCE.md: M4' conserves 0-2; k = 3 is not zero, e.g. -2/27 at x = 1/3.
+    // docs/REFERENCE.md: M4' conserves 0-2; k = 3 is not zero, e.g. -2/27 at x = 1/3.
     let s3 = moment_sum(Kernel::M4Prime, 1.0 / 3.0, 3);
     assert!((s3.abs() - 2.0 / 27.0).abs() < 1e-12, "M4' S3(1/3) = {s3}");
     for k in [
@@ -281,7 +281,7 @@ fn radial(d: u32, f: impl Fn(f64) -> f64) -> f64 {
 
 #[test]
 fn mollifier_moments_by_quadrature() {
-    // REFERENCE.md "Mollifiers": (zeta, d) -> (int zeta, int x1^2 zeta) in the
+    // docs/REFERENCE.md "Mollifiers": (zeta, d) -> (int zeta, int x1^2 zeta) in the
     // e^(-rho^2) convention; the notes' convention has twice the variance.
     for d in 1..=3 {
         for (m, second) in [

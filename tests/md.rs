@@ -1,4 +1,4 @@
-//! The MD core against REFERENCE.md ("Lennard-Jones": LAMMPS bench/in.lj at
+//! The MD core against docs/REFERENCE.md ("Lennard-Jones": LAMMPS bench/in.lj at
 //! step 0) and the neighbour searches against each other.
 
 use particle_lab::integrators::verlet::VelocityVerlet;
@@ -23,7 +23,7 @@ fn forces(s: &System, lj: &LennardJones, search: &mut dyn NeighbourSearch) -> Fo
 
 #[test]
 fn the_in_lj_lattice_at_step_0_gives_the_lammps_energy_and_pressure() {
-    // REFERENCE.md: rho = 0.8442, rc = 2.5 unshifted, T = 1.44;
+    // docs/REFERENCE.md: rho = 0.8442, rc = 2.5 unshifted, T = 1.44;
     // E_pair = -6.7733681 per atom; P = -5.0197073 (N = 32,000), -5.0199732 (N = 4,000).
     let lj = LennardJones::new(2.5, Cutoff::Truncated);
     for (cells, pressure) in [(20, -5.0197073), (10, -5.0199732)] {

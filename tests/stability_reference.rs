@@ -1,4 +1,4 @@
-//! The stability numerics against ../shared/REFERENCE.md ("Linear
+//! The stability numerics against docs/REFERENCE.md ("Linear
 //! stability" and "Velocity Verlet / leapfrog" sections).
 
 use particle_lab::integrators::tableau::{LowStorage, WILLIAMSON_RK3};
@@ -11,7 +11,7 @@ use particle_lab::stability::runge_kutta::low_storage_stability_polynomial;
 use particle_lab::stability::{characteristic, Scheme, SCHEMES};
 
 /// (scheme, real-axis intercept, imaginary-axis extent); None = unbounded.
-/// REFERENCE.md, table "Linear stability".
+/// docs/REFERENCE.md, table "Linear stability".
 const TABLE: [(Scheme, Option<f64>, Option<f64>); 10] = [
     (Scheme::ExplicitEuler, Some(-2.0), Some(0.0)),
     (Scheme::ImplicitEuler, None, None),
@@ -93,7 +93,7 @@ fn every_locus_point_has_a_root_on_the_unit_circle() {
 
 #[test]
 fn williamson_stages_reproduce_the_rk3_polynomial_and_the_sign_slip_does_not() {
-    // REFERENCE.md: R(z) = 1 + z + z^2/2 + z^3/6 for every 3-stage third-order scheme.
+    // docs/REFERENCE.md: R(z) = 1 + z + z^2/2 + z^3/6 for every 3-stage third-order scheme.
     let want = [1.0, 1.0, 0.5, 1.0 / 6.0];
     let got = low_storage_stability_polynomial(&WILLIAMSON_RK3);
     assert_eq!(got.degree(), 3);
@@ -115,7 +115,7 @@ fn williamson_stages_reproduce_the_rk3_polynomial_and_the_sign_slip_does_not() {
 
 #[test]
 fn verlet_spectral_radius_and_numerical_frequency() {
-    // REFERENCE.md: spectral radius 1.065286 at Omega dt = 2.001; w/Omega values.
+    // docs/REFERENCE.md: spectral radius 1.065286 at Omega dt = 2.001; w/Omega values.
     assert!(
         (spectral_radius(2.001) - 1.065286).abs() < 5e-7,
         "{}",

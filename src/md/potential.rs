@@ -78,7 +78,7 @@ impl LennardJones {
         }
     }
 
-    /// The long-range energy correction per system (REFERENCE.md):
+    /// The long-range energy correction per system (docs/REFERENCE.md):
     /// U_lrc = (8/3) pi N rho [1/(3 rc^9) - 1/rc^3].
     pub fn energy_correction(&self, n: usize, density: f64) -> f64 {
         let rc3 = self.rc * self.rc * self.rc;
@@ -113,7 +113,7 @@ mod tests {
         let f = LennardJones::new(rc, Cutoff::ForceShifted);
         assert_eq!(t.pair(r2).1, s.pair(r2).1);
         let near = (rc - 1e-9) * (rc - 1e-9);
-        // REFERENCE.md: the plain cut jumps by u(2.5) = -0.0163.
+        // docs/REFERENCE.md: the plain cut jumps by u(2.5) = -0.0163.
         assert!(
             (t.pair(near).0 - (-0.016316891)).abs() < 1e-8,
             "{}",

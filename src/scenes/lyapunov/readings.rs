@@ -2,6 +2,7 @@
 
 use super::Lyapunov;
 use crate::lyapunov::exponent;
+use crate::lyapunov::twins::Twins;
 use crate::scenes::{Observable, Reading, Series};
 
 /// Why there is no exponent yet.
@@ -17,13 +18,6 @@ pub fn all(s: &Lyapunov) -> Vec<Observable> {
             Reading::Missing(format!("could not be made: {why}")),
         )];
     };
-    let fit = s.fit();
-    let lambda = fit.map(|f| f.lambda);
-    let growing = lambda.filter(|l| *l > 0.0);
-    let needs_growth = |what: &str| match lambda {
-        None => NO_FIT.to_string(),
-        Some(_) => format!("none: {what} needs λ > 0, and the fit gives no growth"),
-    };
     let mut out = vec![
         Observable::number(
             "t",
@@ -37,50 +31,13 @@ pub fn all(s: &Lyapunov) -> Vec<Observable> {
             tw.separation(),
             "σ²",
         ),
-        Observable::maybe("lambda", "Lyapunov exponent λ (fit)", lambda, "1/τ", NO_FIT),
-        Observable::maybe(
-            "fit_from",
-            "fit window from",
-            fit.map(|f| f.window.0),
-            "τ",
-            NO_FIT,
-        ),
-        Observable::maybe(
-            "fit_to",
-            "fit window to",
-            fit.map(|f| f.window.1),
-            "τ",
-            NO_FIT,
-        ),
-        Observable::maybe(
-            "horizon",
-            "horizon ln(δmax/eps)/λ",
-            growing
-                .filter(|_| s.eps > 0.0)
-                .map(|l| exponent::horizon(l, s.delta_max, s.eps)),
-            "τ",
-            if s.eps == 0.0 {
-                "none: an identical twin never separates".into()
-            } else {
-                needs_growth("the horizon")
-            },
-        ),
-        Observable::maybe(
-            "horizon_measured",
-            "time √D reached δmax",
-            exponent::measured_horizon(&tw.history, s.delta_max),
-            "τ",
-            "not reached yet: √D is still below δmax",
-        ),
-        Observable::maybe(
-            "eps_for_t_max",
-            "eps ~ δmax e^(-λ t_max)",
-            growing.map(|l| exponent::tolerable_perturbation(l, s.delta_max, s.t_max)),
-            "",
-            needs_growth("the estimate"),
-        ),
-        Observable::flag("identical", "twins equal bit for bit", tw.identical()),
     ];
+    out.extend(fit_readings(s, tw));
+    out.push(Observable::flag(
+        "identical",
+        "twins equal bit for bit",
+        tw.identical(),
+    ));
     out.extend(energy_readings(s));
     out.push(Observable::count(
         "force_evaluations",
@@ -109,6 +66,63 @@ pub fn all(s: &Lyapunov) -> Vec<Observable> {
         }
     }
     out
+}
+
+/// The exponent, its window, and what it implies: the horizon, the time
+/// sqrt(D) reached delta_max, the perturbation a horizon t_max tolerates.
+fn fit_readings(s: &Lyapunov, tw: &Twins) -> Vec<Observable> {
+    let fit = s.fit();
+    let lambda = fit.map(|f| f.lambda);
+    let growing = lambda.filter(|l| *l > 0.0);
+    let needs_growth = |what: &str| match lambda {
+        None => NO_FIT.to_string(),
+        Some(_) => format!("none: {what} needs λ > 0, and the fit gives no growth"),
+    };
+    let horizon_why = if s.eps == 0.0 {
+        "none: an identical twin never separates".into()
+    } else {
+        needs_growth("the horizon")
+    };
+    vec![
+        Observable::maybe("lambda", "Lyapunov exponent λ (fit)", lambda, "1/τ", NO_FIT),
+        Observable::maybe(
+            "fit_from",
+            "fit window from",
+            fit.map(|f| f.window.0),
+            "τ",
+            NO_FIT,
+        ),
+        Observable::maybe(
+            "fit_to",
+            "fit window to",
+            fit.map(|f| f.window.1),
+            "τ",
+            NO_FIT,
+        ),
+        Observable::maybe(
+            "horizon",
+            "horizon ln(δmax/eps)/λ",
+            growing
+                .filter(|_| s.eps > 0.0)
+                .map(|l| exponent::horizon(l, s.delta_max, s.eps)),
+            "τ",
+            horizon_why,
+        ),
+        Observable::maybe(
+            "horizon_measured",
+            "time √D reached δmax",
+            exponent::measured_horizon(&tw.history, s.delta_max),
+            "τ",
+            "not reached yet: √D is still below δmax",
+        ),
+        Observable::maybe(
+            "eps_for_t_max",
+            "eps ~ δmax e^(-λ t_max)",
+            growing.map(|l| exponent::tolerable_perturbation(l, s.delta_max, s.t_max)),
+            "",
+            needs_growth("the estimate"),
+        ),
+    ]
 }
 
 /// The copies' temperatures and energies at the last reading.

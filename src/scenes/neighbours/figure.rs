@@ -3,6 +3,7 @@
 
 use super::Neighbours;
 use crate::md::cost::{BATCH_MS, SIZES};
+use crate::md::geometry::Cells;
 use crate::md::neighbours::Search;
 use crate::render::range::decades;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
@@ -29,50 +30,7 @@ fn gas(s: &Neighbours) -> Panel {
         dx * dx + dy * dy < r * r
     };
     if let Some(c) = s.cells().filter(|_| s.method != Search::AllPairs) {
-        let (sx, sy) = (c.side[0], c.side[1]);
-        let mut grid = Vec::new();
-        for i in 0..=c.m[0] {
-            grid.extend([
-                (i as f64 * sx, 0.0),
-                (i as f64 * sx, ly),
-                (f64::NAN, f64::NAN),
-            ]);
-        }
-        for j in 0..=c.m[1] {
-            grid.extend([
-                (0.0, j as f64 * sy),
-                (lx, j as f64 * sy),
-                (f64::NAN, f64::NAN),
-            ]);
-        }
-        // The picked atom's 3 x 3 block of cells (drawn where it wraps, too).
-        let (ci, cj) = ((me.0 / sx) as i64, (me.1 / sy) as i64);
-        let mut block = Vec::new();
-        for di in -1..=1 {
-            for dj in -1..=1 {
-                let (i, j) = (
-                    (ci + di).rem_euclid(c.m[0] as i64),
-                    (cj + dj).rem_euclid(c.m[1] as i64),
-                );
-                block.push([
-                    i as f64 * sx,
-                    j as f64 * sy,
-                    (i + 1) as f64 * sx,
-                    (j + 1) as f64 * sy,
-                ]);
-            }
-        }
-        items.push(Item::Rects {
-            rects: block,
-            color: Rgba::palette(4).with_alpha(0.25),
-            label: Some("its 9 cells".into()),
-        });
-        items.push(Item::Line {
-            points: grid,
-            color: Rgba(150, 150, 150, 0.7),
-            width: 1,
-            label: None,
-        });
+        items.extend(cell_items(&c, me, (lx, ly)));
     }
     let all: Vec<(f64, f64)> = pos.chunks(2).map(|p| (p[0], p[1])).collect();
     let size = if all.len() > 4000 { 1 } else { 2 };
@@ -183,4 +141,54 @@ fn cost(s: &Neighbours) -> Panel {
         items,
         ..Panel::default()
     }
+}
+
+/// The chaining mesh's cells, and the picked atom's 3 x 3 block of them
+/// (drawn where it wraps, too).
+fn cell_items(c: &Cells, me: (f64, f64), (lx, ly): (f64, f64)) -> Vec<Item> {
+    let mut items = Vec::new();
+    let (sx, sy) = (c.side[0], c.side[1]);
+    let mut grid = Vec::new();
+    for i in 0..=c.m[0] {
+        grid.extend([
+            (i as f64 * sx, 0.0),
+            (i as f64 * sx, ly),
+            (f64::NAN, f64::NAN),
+        ]);
+    }
+    for j in 0..=c.m[1] {
+        grid.extend([
+            (0.0, j as f64 * sy),
+            (lx, j as f64 * sy),
+            (f64::NAN, f64::NAN),
+        ]);
+    }
+    let (ci, cj) = ((me.0 / sx) as i64, (me.1 / sy) as i64);
+    let mut block = Vec::new();
+    for di in -1..=1 {
+        for dj in -1..=1 {
+            let (i, j) = (
+                (ci + di).rem_euclid(c.m[0] as i64),
+                (cj + dj).rem_euclid(c.m[1] as i64),
+            );
+            block.push([
+                i as f64 * sx,
+                j as f64 * sy,
+                (i + 1) as f64 * sx,
+                (j + 1) as f64 * sy,
+            ]);
+        }
+    }
+    items.push(Item::Rects {
+        rects: block,
+        color: Rgba::palette(4).with_alpha(0.25),
+        label: Some("its 9 cells".into()),
+    });
+    items.push(Item::Line {
+        points: grid,
+        color: Rgba(150, 150, 150, 0.7),
+        width: 1,
+        label: None,
+    });
+    items
 }

@@ -4,7 +4,7 @@
 use super::readings::moment_series;
 use super::{beale_figure, Remeshing, View};
 use crate::kernels::Kernel;
-use crate::remeshing::experiment::{Record, HALF};
+use crate::remeshing::experiment::{FlowExperiment, Record, HALF};
 use crate::render::{field_cells, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba};
 
 pub fn build(s: &Remeshing) -> Figure {
@@ -73,29 +73,15 @@ fn kernel_panels(selected: Kernel) -> Vec<Panel> {
     vec![kernels, moments]
 }
 
-fn flow_panels(s: &Remeshing) -> Vec<Panel> {
-    let kernel = s.kernel;
-    let s = &s.flow;
-    let n = s.grid.n;
-    let h = s.grid.h;
-    let field = s.mesh_field();
-    let exact = s.exact_field();
-    let errors: Vec<f64> = field.iter().zip(&exact).map(|(a, b)| a - b).collect();
-    let emax = errors.iter().fold(1e-300_f64, |m, e| m.max(e.abs()));
-    let origin = s.grid.origin;
-    let mut items = field_cells(&field, (n, n), (origin, origin, h, h), 1.0);
-    items.push(Item::Markers {
-        points: s
-            .particles
-            .iter()
-            .filter(|p| p.2.abs() > 1e-6 * h * h)
-            .map(|p| (p.0, p.1))
-            .collect(),
-        color: Rgba(40, 40, 40, 0.55),
-        size: 1,
-        label: Some("particles".into()),
-    });
-    let square = |id, title: String, frame, items, (label, max): (&str, f64)| Panel {
+/// A square panel of a field on the mesh, with its colour scale ±max.
+fn square(
+    id: &'static str,
+    title: String,
+    frame: [f64; 4],
+    items: Vec<Item>,
+    (label, max): (&str, f64),
+) -> Panel {
+    Panel {
         id,
         title,
         frame,
@@ -111,32 +97,41 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
             map: ColorMap::Diverging,
             log10: false,
         }),
-    };
+    }
+}
+
+fn flow_panels(s: &Remeshing) -> Vec<Panel> {
+    let kernel = s.kernel;
+    let s = &s.flow;
+    let (n, h, origin) = (s.grid.n, s.grid.h, s.grid.origin);
+    let field = s.mesh_field();
+    let exact = s.exact_field();
+    let errors: Vec<f64> = field.iter().zip(&exact).map(|(a, b)| a - b).collect();
+    let emax = errors.iter().fold(1e-300_f64, |m, e| m.max(e.abs()));
+    let mut items = field_cells(&field, (n, n), (origin, origin, h, h), 1.0);
+    items.push(Item::Markers {
+        points: s
+            .particles
+            .iter()
+            .filter(|p| p.2.abs() > 1e-6 * h * h)
+            .map(|p| (p.0, p.1))
+            .collect(),
+        color: Rgba(40, 40, 40, 0.55),
+        size: 1,
+        label: Some("particles".into()),
+    });
     let every = if s.every == 0 {
         "never remeshed".to_string()
     } else {
         format!("remeshed every {} steps", s.every)
     };
-    let hist = &s.history;
-    let series = |f: &dyn Fn(&Record) -> f64| {
-        hist.iter()
-            .map(|r| (r.0, log10(f(r).abs())))
-            .collect::<Vec<_>>()
-    };
-    let t_max = s.t().max(s.dt);
+    let title = format!(
+        "field on the mesh, t = {:.2}, {} ({every})",
+        s.t(),
+        kernel.label()
+    );
     vec![
-        square(
-            "field",
-            format!(
-                "field on the mesh, t = {:.2}, {} ({})",
-                s.t(),
-                kernel.label(),
-                every
-            ),
-            [0.0, 0.0, 0.36, 1.0],
-            items,
-            ("field", 1.0),
-        ),
+        square("field", title, [0.0, 0.0, 0.36, 1.0], items, ("field", 1.0)),
         square(
             "error",
             format!("error, max {emax:.1e}"),
@@ -144,41 +139,37 @@ fn flow_panels(s: &Remeshing) -> Vec<Panel> {
             field_cells(&errors, (n, n), (origin, origin, h, h), emax),
             ("error", emax),
         ),
-        Panel {
-            id: "history",
-            title: "L2 error; moments remeshing changed".into(),
-            frame: [0.68, 0.0, 1.0, 1.0],
-            x: Axis::linear("t", 0.0, t_max),
-            y: Axis::log10("", -16.5, 0.5),
-            equal_aspect: false,
-            mesh: true,
-            items: vec![
-                Item::Line {
-                    points: series(&|r| r.1),
-                    color: Rgba::palette(0),
-                    width: 2,
-                    label: Some("L2 error".into()),
-                },
-                Item::Line {
-                    points: series(&|r| r.2[0]),
-                    color: Rgba::palette(1),
-                    width: 2,
-                    label: Some("|Δ mass| / mass".into()),
-                },
-                Item::Line {
-                    points: series(&|r| r.2[1]),
-                    color: Rgba::palette(2),
-                    width: 2,
-                    label: Some("|Δ Σ Γx| / mass".into()),
-                },
-                Item::Line {
-                    points: series(&|r| r.2[3]),
-                    color: Rgba::palette(3),
-                    width: 2,
-                    label: Some("|Δ Σ Γ|x|²| / initial".into()),
-                },
-            ],
-            ..Panel::default()
-        },
+        history(s),
     ]
+}
+
+/// The L2 error and the moments remeshing changed, against t.
+fn history(s: &FlowExperiment) -> Panel {
+    let series = |f: &dyn Fn(&Record) -> f64| {
+        s.history
+            .iter()
+            .map(|r| (r.0, log10(f(r).abs())))
+            .collect::<Vec<_>>()
+    };
+    let line = |points, colour, label: &str| Item::Line {
+        points,
+        color: Rgba::palette(colour),
+        width: 2,
+        label: Some(label.into()),
+    };
+    Panel {
+        id: "history",
+        title: "L2 error; moments remeshing changed".into(),
+        frame: [0.68, 0.0, 1.0, 1.0],
+        x: Axis::linear("t", 0.0, s.t().max(s.dt)),
+        y: Axis::log10("", -16.5, 0.5),
+        mesh: true,
+        items: vec![
+            line(series(&|r| r.1), 0, "L2 error"),
+            line(series(&|r| r.2[0]), 1, "|Δ mass| / mass"),
+            line(series(&|r| r.2[1]), 2, "|Δ Σ Γx| / mass"),
+            line(series(&|r| r.2[3]), 3, "|Δ Σ Γ|x|²| / initial"),
+        ],
+        ..Panel::default()
+    }
 }
