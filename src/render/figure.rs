@@ -162,6 +162,33 @@ pub enum Item {
     },
 }
 
+impl Item {
+    /// A line of width 2 in the palette's colour `colour`, with a legend
+    /// entry if labelled: the curve most panels draw.
+    pub fn line(points: Vec<(f64, f64)>, colour: usize, label: Option<String>) -> Item {
+        Item::Line {
+            points,
+            color: Rgba::palette(colour),
+            width: 2,
+            label,
+        }
+    }
+
+    /// The same line with a marker of radius 3 at each point: a measured
+    /// curve whose points matter one by one (a sweep).
+    pub fn marked_line(points: Vec<(f64, f64)>, colour: usize, label: Option<String>) -> [Item; 2] {
+        [
+            Item::Markers {
+                points: points.clone(),
+                color: Rgba::palette(colour),
+                size: 3,
+                label: None,
+            },
+            Item::line(points, colour, label),
+        ]
+    }
+}
+
 /// One chart. `frame` places it on the canvas as fractions [x0, y0, x1, y1]
 /// of the width and height (y down). Build it with `..Panel::default()` so
 /// fields added later (layout hints) need no change in the scenes.
@@ -200,6 +227,19 @@ pub struct ColorScale {
     pub map: ColorMap,
     /// The values are log10 of the quantity (ticks as powers of ten).
     pub log10: bool,
+}
+
+impl ColorScale {
+    /// The diverging scale over [-max, max] that `field_cells` draws with.
+    pub fn symmetric(label: impl Into<String>, max: f64) -> Self {
+        ColorScale {
+            label: label.into(),
+            min: -max,
+            max,
+            map: ColorMap::Diverging,
+            log10: false,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -32,15 +32,6 @@ pub fn progress_note(s: &Integrators) -> String {
     }
 }
 
-pub fn line(points: Vec<(f64, f64)>, i: usize, label: Option<String>) -> Item {
-    Item::Line {
-        points,
-        color: Rgba::palette(i),
-        width: 2,
-        label,
-    }
-}
-
 /// A line of text in the middle of a panel that has nothing to show yet.
 pub fn hint(x: (f64, f64), y: (f64, f64), text: &str) -> Item {
     Item::Text {
@@ -87,7 +78,7 @@ fn portrait(s: &Integrators) -> Panel {
                 label: None,
             });
         }
-        items.push(line(points, i, Some(tr.scheme.label().into())));
+        items.push(Item::line(points, i, Some(tr.scheme.label().into())));
     }
     let x = padded(all.iter().map(|p| p.0), 0.08, (-1.0, 1.0));
     let y = padded(all.iter().map(|p| p.1), 0.08, (-1.0, 1.0));
@@ -124,7 +115,7 @@ fn time_panel(
             .map(|(t, e)| (t, log10(of(e))))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(line(pts, i, Some(tr.scheme.label().into())));
+        items.push(Item::line(pts, i, Some(tr.scheme.label().into())));
     }
     let x = time_axis(s);
     let y = decades(ys, -17.0, (-16.0, 0.0));
@@ -178,13 +169,7 @@ fn reversal(s: &Integrators) -> Panel {
             .map(|(x, d)| (*x, log10(*d)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(i),
-            size: 3,
-            label: None,
-        });
-        items.push(line(pts, i, Some(tr.scheme.label().into())));
+        items.extend(Item::marked_line(pts, i, Some(tr.scheme.label().into())));
     }
     let y = decades(ys, -17.0, (-16.0, 0.0));
     Panel {

@@ -1,12 +1,12 @@
 //! The integrators scene's sweep panels: error against dt (global and
 //! local), and error against force evaluations and wall time.
 
-use super::figure::{hint, line, progress_note};
+use super::figure::{hint, progress_note};
 use super::readings::{has_local_error, NO_LOCAL_ERROR};
 use super::Integrators;
 use crate::experiments::sweep::TIMING_MS;
 use crate::render::range::decades;
-use crate::render::{log10, Axis, Item, Panel, Rgba};
+use crate::render::{log10, Axis, Item, Panel};
 
 const HALVES: [[f64; 4]; 2] = [[0.0, 0.0, 0.5, 1.0], [0.5, 0.0, 1.0, 1.0]];
 
@@ -40,13 +40,7 @@ fn sweep_panel(
             .collect();
         xs.extend(pts.iter().map(|p| p.0));
         ys.extend(pts.iter().filter(|p| p.0.is_finite()).map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(i),
-            size: 3,
-            label: None,
-        });
-        items.push(line(pts, i, Some(label(i))));
+        items.extend(Item::marked_line(pts, i, Some(label(i))));
     }
     let xb = decades(xs, f64::NEG_INFINITY, (-4.0, 0.0));
     let yb = decades(ys, -17.0, (-16.0, 0.0));

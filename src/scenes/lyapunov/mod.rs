@@ -104,7 +104,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     title: "Lyapunov instability",
     lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^(2λt), so every trajectory is predictable only up to a horizon.",
     try_this: "Press Play and watch the separation D climb the log axis in a straight line, e^(2λt), until it bends over at the box scale; drag the shaded window's edges to refit λ. Then set twin = identical: D stays exactly 0, step after step.",
-    units: "Lennard-Jones reduced units: lengths in σ, energies in ε, time in τ = σ√(m/ε), temperature in ε/k_B (m = σ = ε = k_B = 1).",
+    units: super::lj::UNITS_3D,
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),

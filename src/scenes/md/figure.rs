@@ -69,12 +69,7 @@ fn series(s: &Md, f: &dyn Fn(&Thermo) -> f64) -> Vec<(f64, f64)> {
 const TOTAL_SPAN: f64 = 1e-3;
 
 fn line(points: Vec<(f64, f64)>, colour: usize, label: &str) -> Item {
-    Item::Line {
-        points,
-        color: Rgba::palette(colour),
-        width: 2,
-        label: Some(label.into()),
-    }
+    Item::line(points, colour, Some(label.into()))
 }
 
 /// A panel of lines against t in the right column, row `row` of three.

@@ -43,7 +43,7 @@ pub const SPEC: SceneSpec = SceneSpec {
     title: "Lennard-Jones MD",
     lesson: "An NVE run of a Lennard-Jones solid or liquid: cutoffs, energy conservation and LAMMPS-style thermodynamics.",
     try_this: "Press Play: potential and kinetic energy trade places while the total energy per atom stays put (its own panel shows how little it moves). Then pick the plain cut and watch the total jump each time a pair crosses rc; the shifted cuts smooth it.",
-    units: "Lennard-Jones reduced units: lengths in σ, energies in ε, time in τ = σ√(m/ε), temperature in ε/k_B, pressure in ε/σ³ (m = σ = ε = k_B = 1).",
+    units: super::lj::UNITS_3D,
     notes: "ch.1 sec.6.2, 7",
     params: &PARAMS,
     thumbnail: (20, 0),

@@ -9,7 +9,7 @@ use crate::kernels::sweep::TestFunction;
 use crate::kernels::sweep::{RATIOS, SWEEP_EPS, WINDOW};
 use crate::render::range::decades;
 use crate::render::{
-    field_cells, finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba,
+    field_cells, finite_range, log10, Axis, ColorScale, Figure, Item, Panel, Rgba,
 };
 use crate::scenes::Series;
 
@@ -159,13 +159,7 @@ fn field_panels(s: &Mollifiers) -> Vec<Panel> {
         equal_aspect: true,
         mesh: true,
         items,
-        colorbar: Some(ColorScale {
-            label: label.into(),
-            min: -max,
-            max,
-            map: ColorMap::Diverging,
-            log10: false,
-        }),
+        colorbar: Some(ColorScale::symmetric(label, max)),
     };
     vec![
         panel(
@@ -199,18 +193,7 @@ fn sweep(s: &Mollifiers) -> Panel {
             .map(|(x, e)| (*x, log10(*e)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(r),
-            size: 3,
-            label: None,
-        });
-        items.push(Item::Line {
-            points: pts,
-            color: Rgba::palette(r),
-            width: 2,
-            label: Some(format!("h/eps = {ratio}")),
-        });
+        items.extend(Item::marked_line(pts, r, Some(format!("h/eps = {ratio}"))));
     }
     // C1 eps^r through the overlapping curve at eps = 0.125: the smoothing term of eq. 46.
     let order = s.smoothing.mollifier.order() as f64;

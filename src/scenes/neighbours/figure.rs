@@ -99,18 +99,7 @@ fn cost(s: &Neighbours) -> Panel {
             .map(|(x, t)| (*x, log10(*t)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(m),
-            size: 3,
-            label: None,
-        });
-        items.push(Item::Line {
-            points: pts,
-            color: Rgba::palette(m),
-            width: 2,
-            label: Some(label.to_string()),
-        });
+        items.extend(Item::marked_line(pts, m, Some(label.to_string())));
     }
     let (lo, hi) = decades(ys, f64::NEG_INFINITY, (-3.0, 1.0));
     // Slopes 2 and 1 through the lower left corner.

@@ -11,12 +11,7 @@ pub fn panels(b: &Comparison) -> Vec<Panel> {
 }
 
 fn line(points: Vec<(f64, f64)>, colour: usize, label: &str) -> Item {
-    Item::Line {
-        points,
-        color: Rgba::palette(colour),
-        width: 2,
-        label: Some(label.into()),
-    }
+    Item::line(points, colour, Some(label.into()))
 }
 
 /// Beale's residual against its iterations.

@@ -5,7 +5,7 @@ use super::readings::moment_series;
 use super::{beale_figure, Remeshing, View};
 use crate::kernels::Kernel;
 use crate::remeshing::experiment::{FlowExperiment, Record, HALF};
-use crate::render::{field_cells, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba};
+use crate::render::{field_cells, log10, Axis, ColorScale, Figure, Item, Panel, Rgba};
 
 pub fn build(s: &Remeshing) -> Figure {
     let panels = match (&s.beale, s.view) {
@@ -90,13 +90,7 @@ fn square(
         equal_aspect: true,
         mesh: true,
         items,
-        colorbar: Some(ColorScale {
-            label: label.into(),
-            min: -max,
-            max,
-            map: ColorMap::Diverging,
-            log10: false,
-        }),
+        colorbar: Some(ColorScale::symmetric(label, max)),
     }
 }
 
@@ -151,12 +145,7 @@ fn history(s: &FlowExperiment) -> Panel {
             .map(|r| (r.0, log10(f(r).abs())))
             .collect::<Vec<_>>()
     };
-    let line = |points, colour, label: &str| Item::Line {
-        points,
-        color: Rgba::palette(colour),
-        width: 2,
-        label: Some(label.into()),
-    };
+    let line = |points, colour, label: &str| Item::line(points, colour, Some(label.into()));
     Panel {
         id: "history",
         title: "L2 error; moments remeshing changed".into(),
