@@ -71,9 +71,9 @@ impl Reading {
     }
 }
 
-/// The readout text of a reading: a number to six significant digits
-/// (fixed point between 1e-3 and 1e6, else an exponent) and its unit;
-/// "yes" or "no"; or the reason a value is missing.
+/// The readout text of a reading: a number (up to six decimals between
+/// 1e-3 and 1e6, else an exponent) and its unit; "yes" or "no"; or the
+/// reason a value is missing.
 pub fn format_reading(r: &Reading) -> String {
     match r {
         Reading::Number { value, unit } => {
@@ -90,31 +90,20 @@ pub fn format_reading(r: &Reading) -> String {
     }
 }
 
+/// Fixed point with up to six decimals between 1e-3 and 1e6 (trailing
+/// zeros dropped), else an exponent with six: the readout format the page
+/// has always shown, so a readout's digits do not change with its unit.
 fn format_value(x: f64) -> String {
     if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
-        format!("{x:.5e}")
+        return format!("{x:.6e}");
+    }
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
     } else {
-        let s = format!("{:.*}", decimals(x), x);
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        };
-        if s == "-0" {
-            "0".into()
-        } else {
-            s
-        }
+        s.into()
     }
-}
-
-/// Decimals that show six significant digits of x (|x| in [1e-3, 1e6)).
-fn decimals(x: f64) -> usize {
-    if x == 0.0 {
-        return 0;
-    }
-    let magnitude = libm::floor(libm::log10(x.abs())) as i32;
-    (5 - magnitude).clamp(0, 8) as usize
 }
 
 #[cfg(test)]
@@ -124,11 +113,11 @@ mod tests {
     #[test]
     fn numbers_flags_and_missing_values_read_as_words_and_digits() {
         let n = |v| format_reading(&Reading::number(v, "ε"));
-        assert_eq!(n(-6.7733681), "-6.77337 ε");
+        assert_eq!(n(-6.7733681), "-6.773368 ε");
         assert_eq!(n(2.0), "2 ε");
-        assert_eq!(n(1.5e-7), "1.50000e-7 ε");
+        assert_eq!(n(1.5e-7), "1.500000e-7 ε");
         assert_eq!(n(0.0), "0 ε");
-        assert_eq!(format_reading(&Reading::number(123456.7, "")), "123457");
+        assert_eq!(format_reading(&Reading::number(123456.7, "")), "123456.7");
         assert_eq!(format_reading(&Reading::Flag(true)), "yes");
         assert_eq!(format_reading(&Reading::Flag(false)), "no");
         assert_eq!(
