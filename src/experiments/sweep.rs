@@ -12,7 +12,7 @@
 
 use super::fit::{fit_order, settled_at_the_finest, FIT_BAND};
 use super::measures::{
-    distance, local_error, reference, reversibility, stormer_position_local_error, State, Work,
+    distance, local_error, reference, reversibility, run, stormer_position_local_error, State, Work,
 };
 use crate::integrators::{Counted, Integrator, Scheme};
 use crate::problems::TestProblem;
@@ -290,18 +290,9 @@ impl Sweep {
         if millis >= TIMING_MS {
             return millis;
         }
-        let p = self.problem.as_ref();
-        let (x0, v0) = p.initial();
         let dt = self.t_final / steps as f64;
         time_per_run(clock, TIMING_MS, TIMING_BATCHES, || {
-            let mut s = self.fresh(track);
-            if s.start(p, &x0, &v0, dt).is_ok() {
-                for _ in 0..steps {
-                    if s.step(p).is_err() {
-                        break;
-                    }
-                }
-            }
+            let _ = run(self.problem.as_ref(), self.fresh(track).as_mut(), dt, steps);
         })
     }
 

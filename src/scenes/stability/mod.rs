@@ -9,6 +9,7 @@ use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::catalogue::options;
 use crate::numerics::Complex;
 use crate::render::Figure;
+use crate::stability::axes::extent_along;
 use crate::stability::model_problem::{exact, Trajectory};
 use crate::stability::oscillator::{
     eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius,
@@ -106,18 +107,15 @@ impl Stability {
 impl Scene for Stability {
     fn step(&mut self) -> Result<(), String> {
         // Every track steps, so the histories stay aligned; the first failure is reported.
-        let z = self.z();
+        let (z, alpha) = (self.z(), self.alpha);
         let mut failure = None;
         for t in &mut self.tracks {
             let x = match t.trajectory.step() {
                 Ok(x) => x,
                 Err(why) => {
-                    let g = max_root_modulus(&t.cp, z);
-                    let reason = format!(
-                        "{}: {why} (largest root |zeta| = {g:.4} > 1: z is outside its region)",
-                        t.scheme.label()
-                    );
-                    failure.get_or_insert(reason);
+                    failure.get_or_insert_with(|| {
+                        format!("{}: {why}; {}", t.scheme.label(), step_limit(t, z, alpha))
+                    });
                     t.trajectory.current()
                 }
             };
@@ -189,6 +187,25 @@ impl Stability {
                 [x.re, x.im][f]
             },
         )
+    }
+}
+
+/// Why z is unstable for a track, and the dt that would bring z = alpha dt
+/// back inside its region along alpha's ray.
+fn step_limit(t: &Track, z: Complex, alpha: Complex) -> String {
+    let g = max_root_modulus(&t.cp, z);
+    let head = format!("largest root |ζ| = {g:.4} > 1: z is outside its region");
+    if alpha.abs() == 0.0 {
+        return head;
+    }
+    let ray = alpha.scale(1.0 / alpha.abs());
+    match extent_along(&t.cp, &geometry::of(t.scheme, &t.cp).locus, ray, 1e3) {
+        Some(e) if e > 0.0 => format!(
+            "{head}; along this α it reaches |z| = {e:.4}, so dt < {:.4e} keeps it inside",
+            e / alpha.abs()
+        ),
+        Some(_) => format!("{head}, which meets this α's ray only at 0: no dt > 0 is stable"),
+        None => head,
     }
 }
 
