@@ -144,7 +144,7 @@ fn reversal(scheme: Scheme, t_max: f64) -> Vec<(f64, f64)> {
     let (l, s) = liquid(0.005);
     let tw = Twins::new(&s, l.lj, scheme, 0.005, Precision::Double, 0.0).unwrap();
     let mut r = Reversal::new(tw.reference.as_ref(), tw.geometry, 0.005, t_max);
-    while r.work(&|| 0.0, 1e9).is_some() {}
+    while particle_lab::work::slice(&mut r, &|| 0.0, 1e9).is_some() {}
     assert!(r.failed.is_none(), "{:?}", r.failed);
     r.results
 }

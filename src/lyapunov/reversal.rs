@@ -10,6 +10,7 @@
 use super::twins::separation_of;
 use crate::md::geometry::Geometry;
 use crate::md::nve::Trajectory;
+use crate::work::Sliced;
 
 pub struct Reversal {
     geometry: Geometry,
@@ -108,19 +109,21 @@ impl Reversal {
         self.done += 1;
         Ok(())
     }
+}
 
-    /// Works for about budget_ms; the fraction done, None when finished.
-    pub fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        let begin = clock();
-        while !self.finished() {
-            if let Err(e) = self.advance() {
-                self.failed = Some(e);
-                break;
-            }
-            if clock() - begin > budget_ms {
-                return Some(self.steps_done() as f64 / self.total_steps().max(1) as f64);
-            }
+impl Sliced for Reversal {
+    /// One step of the experiment; false once it is finished or failed.
+    fn piece(&mut self, _clock: &dyn Fn() -> f64) -> bool {
+        if self.finished() {
+            return false;
         }
-        None
+        if let Err(e) = self.advance() {
+            self.failed = Some(e);
+        }
+        true
+    }
+
+    fn progress(&self) -> f64 {
+        self.steps_done() as f64 / self.total_steps().max(1) as f64
     }
 }

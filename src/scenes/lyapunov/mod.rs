@@ -254,7 +254,7 @@ impl Scene for Lyapunov {
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        self.reversal.as_mut()?.work(clock, budget_ms)
+        crate::work::slice(self.reversal.as_mut()?, clock, budget_ms)
     }
 
     fn work_label(&self) -> &'static str {
