@@ -232,25 +232,16 @@ pub static CATALOGUE: [SchemeInfo; 16] = [
 ];
 
 impl Scheme {
-    /// Every scheme, in catalogue order.
-    pub const ALL: [Scheme; 16] = [
-        ExplicitEuler,
-        ImplicitEuler,
-        Trapezoidal,
-        Ab2,
-        Ab3,
-        TwoStepLeapfrog,
-        StaggeredLeapfrog,
-        StormerVerlet,
-        VelocityVerlet,
-        PositionVerlet,
-        VelocityCorrectedVerlet,
-        Rk2,
-        Rk3,
-        Rk4,
-        WilliamsonRk3,
-        Respa,
-    ];
+    /// Every scheme, in catalogue order (read off the catalogue).
+    pub const ALL: [Scheme; CATALOGUE.len()] = {
+        let mut out = [ExplicitEuler; CATALOGUE.len()];
+        let mut i = 0;
+        while i < out.len() {
+            out[i] = CATALOGUE[i].scheme;
+            i += 1;
+        }
+        out
+    };
 
     pub const fn info(self) -> &'static SchemeInfo {
         &CATALOGUE[self as usize]
