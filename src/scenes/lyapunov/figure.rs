@@ -3,7 +3,7 @@
 //! its window, and the reversal experiment (or the twins' energies).
 
 use super::view::{box_edges, REACH};
-use super::Lyapunov;
+use super::{Lyapunov, ENERGY_EVERY};
 use crate::lyapunov::exponent;
 use crate::render::range::padded_at_least;
 use crate::render::{finite_range, log10, Axis, ColorMap, ColorScale, Figure, Item, Panel, Rgba};
@@ -166,7 +166,13 @@ fn separation(s: &Lyapunov) -> Panel {
             label: Some(format!("e^(2λt), λ = {:.3}", f.lambda)),
         });
     }
-    if tw.separation() == 0.0 && tw.identical() {
+    if tw.steps == 0 {
+        items.push(Item::Text {
+            at: (0.05 * t_end, y_min + 0.5 * (y_max - y_min)),
+            text: "press Play: D(t) of the twins, one point per step".into(),
+            color: Rgba::GREY,
+        });
+    } else if tw.separation() == 0.0 && tw.identical() {
         items.push(Item::Text {
             at: (0.05 * t_end, y_min + 0.5 * (y_max - y_min)),
             text: "D = 0: the twins are identical bit for bit".into(),
@@ -181,8 +187,8 @@ fn separation(s: &Lyapunov) -> Panel {
             tw.twin.precision()
         ),
         frame: FRAME,
-        x: Axis::linear("t", 0.0, t_end),
-        y: Axis::log10("D", y_min, y_max),
+        x: Axis::linear("t (τ)", 0.0, t_end),
+        y: Axis::log10("D (σ²)", y_min, y_max),
         equal_aspect: false,
         mesh: true,
         items,
@@ -224,8 +230,8 @@ fn reversal(s: &Lyapunov) -> Panel {
         id: "reversal",
         title: "forward T, velocities reversed, back T: distance from the start".into(),
         frame: FRAME,
-        x: Axis::linear("T", 0.0, t_end),
-        y: Axis::log10("D", y_min, y_max),
+        x: Axis::linear("T (τ)", 0.0, t_end),
+        y: Axis::log10("D (σ²)", y_min, y_max),
         equal_aspect: false,
         mesh: true,
         items,
@@ -247,7 +253,7 @@ fn energies(s: &Lyapunov) -> Panel {
         (-1.0, 1.0),
     );
     let t_end = e.last().map_or(1.0, |r| r[0].max(1.0));
-    let items = vec![
+    let mut items = vec![
         Item::Line {
             points: series(1),
             color: Rgba::palette(0),
@@ -261,12 +267,19 @@ fn energies(s: &Lyapunov) -> Panel {
             label: Some("twin".into()),
         },
     ];
+    if e.len() < 2 {
+        items.push(Item::Text {
+            at: (0.05 * t_end, 0.5 * (lo + hi)),
+            text: format!("press Play: each copy's energy is read every {ENERGY_EVERY} steps"),
+            color: Rgba::GREY,
+        });
+    }
     Panel {
         id: "energy",
         title: "total energy per atom of each copy, change since t = 0".into(),
         frame: FRAME,
-        x: Axis::linear("t", 0.0, t_end),
-        y: Axis::linear("ΔE/N", lo, hi),
+        x: Axis::linear("t (τ)", 0.0, t_end),
+        y: Axis::linear("ΔE/N (ε)", lo, hi),
         equal_aspect: false,
         mesh: true,
         items,

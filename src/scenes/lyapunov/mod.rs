@@ -61,8 +61,8 @@ static PARAMS: [ParamSpec; 20] = [
         .help("Near the triple point: 0.8442."),
     ParamSpec::number("temperature", "temperature", "0.72", 0.3, 3.0)
         .help("Set while the lattice melts, then left free (NVE)."),
-    ParamSpec::number("rc", "cutoff rc", "2.5", 2.0, 4.0)
-        .help("Energy-shifted cut (at most half the box)."),
+    ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 4.0)
+        .help("Energy-shifted cut; at most half the box (a longer one is shortened, with a note)."),
     ParamSpec::number("equilibrate", "melting time", "2", 0.0, 20.0)
         .unit("τ")
         .help("Velocity Verlet with velocities rescaled every 10 steps, before t = 0."),

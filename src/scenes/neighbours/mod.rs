@@ -27,7 +27,7 @@ static PARAMS: [ParamSpec; 10] = [
     ParamSpec::number("temperature", "temperature", "1", 0.1, 5.0)
         .help("Initial temperature (2-D: 2N - 2 degrees of freedom)."),
     ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 4.0)
-        .help("The Lennard-Jones cutoff (energy-shifted)."),
+        .help("The Lennard-Jones cutoff (energy-shifted); at most half the box (a longer one is shortened, with a note)."),
     ParamSpec::choice("method", "method", "chaining_mesh", &Search::OPTIONS)
         .help("How the pairs within rc are found."),
     ParamSpec::number("cell_factor", "cell size / rc", "1", 1.0, 3.0)
