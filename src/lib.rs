@@ -3,7 +3,9 @@
 //! runs in a browser; only `web` touches the browser.
 
 pub mod bench;
+pub mod choice;
 pub mod diffusion;
+pub mod experiments;
 pub mod fast_summation;
 pub mod integrators;
 pub mod kernels;
@@ -18,6 +20,7 @@ pub mod render;
 pub mod roundoff;
 pub mod scenes;
 pub mod stability;
+pub mod work;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

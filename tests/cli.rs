@@ -1,4 +1,4 @@
-//! The command-line contract of DESIGN.md: JSON shape, exit status 2 with a
+//! The command-line contract of README.md ("Command line"): JSON shape, exit status 2 with a
 //! one-line message naming the bad input, clamping reported in "notes",
 //! figures written as SVG and PNG.
 
@@ -133,7 +133,7 @@ fn csv_has_the_observables_and_every_series() {
         "csv",
     ]);
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.starts_with("# observables\nname,value\n"));
+    assert!(text.starts_with("# observables\nname,value,unit,missing\n"));
     for s in [
         "# series boundary_ab3",
         "# series trajectory",
@@ -427,12 +427,12 @@ fn md_prints_a_thermo_series_and_starts_at_the_lammps_lattice_values() {
     );
     let rows = thermo["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
-    // Step 0 of in.lj at N = 4,000 (REFERENCE.md): E_pair -6.7733681, P -5.0199732.
+    // Step 0 of in.lj at N = 4,000 (docs/REFERENCE.md): E_pair -6.7733681, P -5.0199732.
     assert!((rows[0][3].as_f64().unwrap() + 6.7733681).abs() < 5e-8);
     assert!((rows[0][6].as_f64().unwrap() + 5.0199732).abs() < 5e-8);
     let with_lrc = json(&["run", "md", "--set", "cells=10", "--set", "lrc=on"]);
     let e = with_lrc["observables"]["e_pair"].as_f64().unwrap();
-    // REFERENCE.md: U_lrc / N = (8/3) pi rho [1/(3 rc^9) - 1/rc^3].
+    // docs/REFERENCE.md: U_lrc / N = (8/3) pi rho [1/(3 rc^9) - 1/rc^3].
     let (rho, rc) = (0.8442_f64, 2.5_f64);
     let lrc =
         8.0 / 3.0 * std::f64::consts::PI * rho * (1.0 / (3.0 * rc.powi(9)) - 1.0 / rc.powi(3));
@@ -478,7 +478,7 @@ fn lyapunov_prints_the_separation_series_and_the_exponent_fitted_to_it() {
     // The notes' horizon from the same numbers.
     let horizon = o["horizon"].as_f64().unwrap();
     assert!((horizon - (1.0f64 / 1e-10).ln() / lambda).abs() < 1e-9 * horizon);
-    assert_eq!(o["identical"].as_f64(), Some(0.0));
+    assert_eq!(o["identical"], false);
 }
 
 #[test]
@@ -570,4 +570,121 @@ fn remeshing_beale_view_shows_the_iteration_slow_and_rough_where_remeshing_is_no
     assert!(observable(&wide, "beale_residual") < 0.1 * first);
     // And its strengths oscillate where the remeshed ones follow u (measured 8.5 against 4.4).
     assert!(total_variation(&wide, 1) > 1.5 * total_variation(&wide, 2));
+}
+
+/// Issue 19: a cutoff beyond half the box is one rule in every MD scene:
+/// clamped to the largest the minimum image allows, said in "notes", and
+/// the value used is the one "params" shows.
+#[test]
+fn a_cutoff_beyond_half_the_box_is_clamped_noted_and_shown() {
+    let cases: [(&[&str], f64); 3] = [
+        // fcc 2^3 cells at rho 0.8442: edge 2 (4 / rho)^(1/3) = 3.362.
+        (
+            &["md", "--set", "cells=2", "--set", "rc=2.5"],
+            2.0 * (4.0f64 / 0.8442).cbrt(),
+        ),
+        // 64 atoms at rho 1.1: edge (64 / 1.1)^(1/3) = 3.875.
+        (
+            &[
+                "lyapunov",
+                "--set",
+                "atoms=64",
+                "--set",
+                "density=1.1",
+                "--set",
+                "equilibrate=0",
+            ],
+            (64.0f64 / 1.1).cbrt(),
+        ),
+        // 16 atoms at rho 0.9: a 4 x 2 hexagonal lattice, shorter side 2 sqrt(3) a = 3.924.
+        (
+            &[
+                "neighbours",
+                "--set",
+                "n=16",
+                "--set",
+                "density=0.9",
+                "--set",
+                "rc=4",
+            ],
+            2.0 * 3f64.sqrt() * (2.0 / (0.9 * 3f64.sqrt())).sqrt(),
+        ),
+    ];
+    for (args, edge) in cases {
+        let mut full = vec!["run"];
+        full.extend_from_slice(args);
+        let v = json(&full);
+        let rc = v["params"]["rc"].as_f64().unwrap();
+        assert!(
+            (rc - 0.5 * edge).abs() < 1e-9,
+            "{args:?}: params show rc = {rc}, half the box is {}",
+            0.5 * edge
+        );
+        let notes = v["notes"].to_string();
+        assert!(
+            notes.contains("rc = ") && notes.contains("half the box"),
+            "{args:?}: {notes}"
+        );
+    }
+    // The energy is the one at the rc shown: the same run with that rc asked for.
+    let clamped = json(&["run", "md", "--set", "cells=2", "--set", "rc=2.5"]);
+    let shown = clamped["params"]["rc"].as_f64().unwrap().to_string();
+    let asked = json(&[
+        "run",
+        "md",
+        "--set",
+        "cells=2",
+        "--set",
+        &format!("rc={shown}"),
+    ]);
+    assert_eq!(
+        clamped["observables"]["e_pair"],
+        asked["observables"]["e_pair"]
+    );
+}
+
+/// Issue 19: on Kepler at t_final = 20 the first-order schemes' errors
+/// reach the asymptotic range only at dt ~ 1e-4: the sweep goes on halving
+/// dt for them, and every scheme gets an order, or the reason it has none.
+#[test]
+fn the_convergence_sweep_adapts_its_dt_range_to_the_scheme_or_says_why_not() {
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "view=convergence",
+        "--set",
+        "scheme=euler,implicit_euler,rk4",
+    ]);
+    let o = &v["observables"];
+    // Measured: 1.05, 0.93, 4.08.
+    for (name, order) in [("euler", 1.0), ("implicit_euler", 1.0), ("rk4", 4.0)] {
+        let fitted = o[format!("fitted_order_{name}")].as_f64().unwrap();
+        assert!((fitted - order).abs() < 0.1, "{name}: fitted {fitted}");
+    }
+    let rows = v["series"]["convergence"]["rows"].as_array().unwrap();
+    assert!(
+        rows.len() > 10,
+        "the grid went past 10 points: {}",
+        rows.len()
+    );
+    // The two-step leapfrog is unstable on the damped stiff pair at every dt.
+    let v = json(&[
+        "run",
+        "integrators",
+        "--set",
+        "view=convergence",
+        "--set",
+        "problem=stiff",
+        "--set",
+        "scheme=two_step_leapfrog",
+    ]);
+    assert!(v["observables"]["fitted_order_two_step_leapfrog"].is_null());
+    let why = v["missing"]["fitted_order_two_step_leapfrog"]
+        .as_str()
+        .unwrap();
+    assert!(
+        why.starts_with("no fit: ") && why.contains("failed"),
+        "{why}"
+    );
 }

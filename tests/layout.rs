@@ -54,7 +54,12 @@ fn every_scene_is_readable_at_every_width() {
             let mut run = Run::new(spec, params);
             problems.extend(problems_of(&run, &format!("{what} at load")));
             run.advance(spec.speed * 30);
-            run.finish_work(&|| 0.0);
+            // A clock that moves 10 ms a reading: timing batches end at once.
+            let t = std::cell::Cell::new(0.0);
+            run.finish_work(&|| {
+                t.set(t.get() + 10.0);
+                t.get()
+            });
             problems.extend(problems_of(&run, &format!("{what} after play")));
         }
     }

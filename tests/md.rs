@@ -1,9 +1,10 @@
-//! The MD core against REFERENCE.md ("Lennard-Jones": LAMMPS bench/in.lj at
+//! The MD core against docs/REFERENCE.md ("Lennard-Jones": LAMMPS bench/in.lj at
 //! step 0) and the neighbour searches against each other.
 
 use particle_lab::integrators::verlet::VelocityVerlet;
 use particle_lab::integrators::{Integrator, Problem};
 use particle_lab::md::dynamics::LjProblem;
+use particle_lab::md::geometry::*;
 use particle_lab::md::lattice::{fcc, hexagonal, thermalise};
 use particle_lab::md::neighbours::*;
 use particle_lab::md::rng::SplitMix64;
@@ -11,10 +12,7 @@ use particle_lab::md::thermo::thermo;
 use particle_lab::md::{Cutoff, LennardJones, System};
 
 fn geometry(s: &System) -> Geometry {
-    Geometry {
-        dim: s.dim,
-        edge: s.edge,
-    }
+    s.geometry()
 }
 
 fn forces(s: &System, lj: &LennardJones, search: &mut dyn NeighbourSearch) -> Forces {
@@ -25,7 +23,7 @@ fn forces(s: &System, lj: &LennardJones, search: &mut dyn NeighbourSearch) -> Fo
 
 #[test]
 fn the_in_lj_lattice_at_step_0_gives_the_lammps_energy_and_pressure() {
-    // REFERENCE.md: rho = 0.8442, rc = 2.5 unshifted, T = 1.44;
+    // docs/REFERENCE.md: rho = 0.8442, rc = 2.5 unshifted, T = 1.44;
     // E_pair = -6.7733681 per atom; P = -5.0197073 (N = 32,000), -5.0199732 (N = 4,000).
     let lj = LennardJones::new(2.5, Cutoff::Truncated);
     for (cells, pressure) in [(20, -5.0197073), (10, -5.0199732)] {
@@ -225,23 +223,16 @@ fn a_4000_atom_liquid_conserves_energy_and_halving_dt_quarters_the_fluctuation()
 
 #[test]
 fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
-    use particle_lab::integrators::explicit::ClassicalRk4;
-    use particle_lab::integrators::verlet::PositionVerlet;
-    use particle_lab::md::nve::{Nve, Scheme};
-    let cases: [(Scheme, Box<dyn Integrator>, usize); 3] = [
-        (
-            Scheme::VelocityVerlet,
-            Box::new(VelocityVerlet::default()),
-            200,
-        ),
-        (
-            Scheme::PositionVerlet,
-            Box::new(PositionVerlet::default()),
-            200,
-        ),
-        (Scheme::Rk4, Box::new(ClassicalRk4::default()), 50),
-    ];
-    for (scheme, mut library, steps) in cases {
+    use particle_lab::integrators::{Evals, Scheme};
+    use particle_lab::md::nve::Nve;
+    // The same scheme of the catalogue, run by the integrators library
+    // (through its builder) and by md::nve.
+    for (scheme, steps) in [
+        (Scheme::VelocityVerlet, 200),
+        (Scheme::PositionVerlet, 200),
+        (Scheme::Rk4, 50),
+    ] {
+        let mut library = scheme.build(1);
         let (s, p) = particle_lab::md::dynamics::in_lj(5);
         let dt = 0.005;
         library.start(&p, &s.x, &s.v, dt).unwrap();
@@ -252,13 +243,18 @@ fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
         }
         let (_, x, v) = library.state();
         assert!(x == nve.x.as_slice() && v == nve.v.as_slice(), "{scheme:?}");
-        assert_eq!(nve.evaluations, 1 + steps as u64 * scheme.evaluations());
+        let per_step = match scheme.info().evals {
+            Evals::Fixed(k) => k as u64,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(nve.evaluations, 1 + steps as u64 * per_step);
     }
 }
 
 #[test]
 fn nve_in_f32_follows_f64_to_single_precision_at_first() {
-    use particle_lab::md::nve::{Nve, Scheme};
+    use particle_lab::integrators::Scheme;
+    use particle_lab::md::nve::Nve;
     let (s, p) = particle_lab::md::dynamics::in_lj(5);
     let mut wide = Nve::<f64>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();
     let mut narrow = Nve::<f32>::new(&s, p.lj, 0.3, Scheme::VelocityVerlet, 0.005).unwrap();

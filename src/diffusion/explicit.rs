@@ -1,6 +1,6 @@
 //! Explicit time stepping of dGamma/dt = nu L Gamma: explicit Euler and the
-//! Runge-Kutta schemes of `stability::runge_kutta`, run from their Butcher
-//! tableaux, so the coefficients and the stability polynomials have one
+//! Runge-Kutta schemes of the scheme catalogue, run from their Butcher
+//! tableaux (`integrators::tableau`), so the coefficients and the stability polynomials have one
 //! home. `integrators::Problem` does not fit: it is Newton's second-order
 //! system (x, v, a(x, v, t), a Jacobian and an energy), while diffusion is a
 //! first-order linear system in the strengths.
@@ -11,16 +11,10 @@
 //! RK4), which `stability::axes` finds from the characteristic polynomial.
 
 use super::Laplacian;
+use crate::integrators::tableau::{ButcherTableau, CLASSICAL_RK4, EXPLICIT_EULER, HEUN_RK2};
 use crate::stability;
 use crate::stability::axes::real_axis_intercept;
 use crate::stability::locus::boundary_locus;
-use crate::stability::runge_kutta::{ButcherTableau, CLASSICAL_RK4, HEUN_RK2};
-
-/// Explicit Euler as a one-stage tableau.
-const EULER: ButcherTableau = ButcherTableau {
-    a: &[&[]],
-    b: &[1.0],
-};
 
 /// Boundary-locus samples for the real-axis intercept (as the stability
 /// reference tests use).
@@ -59,7 +53,7 @@ impl Scheme {
 
     fn tableau(self) -> &'static ButcherTableau {
         match self {
-            Scheme::Euler => &EULER,
+            Scheme::Euler => &EXPLICIT_EULER,
             Scheme::Rk2 => &HEUN_RK2,
             Scheme::Rk4 => &CLASSICAL_RK4,
         }
@@ -73,7 +67,9 @@ impl Scheme {
     /// x_s > 0 with the region reaching z = -x_s on the real axis: the step
     /// is stable for nu dt |lambda|max <= x_s.
     pub fn real_axis_limit(self) -> f64 {
-        let cp = self.stability().characteristic();
+        let Some(cp) = stability::characteristic(self.stability()) else {
+            return 2.0;
+        };
         let locus = boundary_locus(&cp, LOCUS_SAMPLES);
         // Every explicit scheme's region is bounded; 2 is Euler's exact value.
         real_axis_intercept(&cp, &locus).map_or(2.0, |z| -z)

@@ -3,7 +3,7 @@
 //! notes' eq. 39) and a jittered lattice, each particle moved by up to a
 //! fraction `disorder` of h per axis while keeping its volume.
 
-use crate::md::neighbours::Geometry;
+use crate::md::geometry::Geometry;
 use crate::md::rng::SplitMix64;
 
 /// A position; in one dimension the second coordinate is 0 and unused.

@@ -3,15 +3,16 @@
 
 use super::real::Real;
 
-/// How the potential is cut at rc.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Cutoff {
-    /// u(r) for r < rc, 0 beyond: the energy jumps by u(rc) (LAMMPS lj/cut).
-    Truncated,
-    /// u(r) - u(rc): continuous energy, the force still jumps.
-    Shifted,
-    /// u(r) - u(rc) - (r - rc) u'(rc): energy and force continuous.
-    ForceShifted,
+crate::choice_enum! {
+    /// How the potential is cut at rc.
+    pub enum Cutoff {
+        /// u(r) for r < rc, 0 beyond: the energy jumps by u(rc) (LAMMPS lj/cut).
+        Truncated = ("truncated", "plain cut (energy jumps)"),
+        /// u(r) - u(rc): continuous energy, the force still jumps.
+        Shifted = ("shifted", "energy-shifted"),
+        /// u(r) - u(rc) - (r - rc) u'(rc): energy and force continuous.
+        ForceShifted = ("force_shifted", "force-shifted"),
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -77,7 +78,7 @@ impl LennardJones {
         }
     }
 
-    /// The long-range energy correction per system (REFERENCE.md):
+    /// The long-range energy correction per system (docs/REFERENCE.md):
     /// U_lrc = (8/3) pi N rho [1/(3 rc^9) - 1/rc^3].
     pub fn energy_correction(&self, n: usize, density: f64) -> f64 {
         let rc3 = self.rc * self.rc * self.rc;
@@ -112,7 +113,7 @@ mod tests {
         let f = LennardJones::new(rc, Cutoff::ForceShifted);
         assert_eq!(t.pair(r2).1, s.pair(r2).1);
         let near = (rc - 1e-9) * (rc - 1e-9);
-        // REFERENCE.md: the plain cut jumps by u(2.5) = -0.0163.
+        // docs/REFERENCE.md: the plain cut jumps by u(2.5) = -0.0163.
         assert!(
             (t.pair(near).0 - (-0.016316891)).abs() < 1e-8,
             "{}",

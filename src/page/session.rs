@@ -130,6 +130,12 @@ impl Session {
                 self.playing = false;
                 return;
             }
+            if let Some(why) = self.run.still() {
+                out.notices
+                    .push(format!("Play does nothing in this view: {why}"));
+                self.playing = false;
+                return;
+            }
         }
         self.playing = on;
         out.url = !on;
@@ -149,7 +155,29 @@ impl Session {
             // A new run: a shared link's remaining steps belong to the old one.
             self.replay = (0, 0);
         }
+        // What the scene corrected because of other values (a cutoff
+        // shortened to the box): said, and the URL shows the value used.
+        out.notices.extend(self.run.notes().iter().cloned());
         out.url = true;
+    }
+
+    /// The notices a page shows on load: the URL's, then the scene's own
+    /// corrections.
+    pub fn opening_notices(&self, req: &SceneRequest) -> Vec<String> {
+        let mut all = req.notices.clone();
+        all.extend(self.run.notes().iter().cloned());
+        all
+    }
+
+    /// Why Play and Step are refused now, if they are: a diverged run, or
+    /// a view that stepping does not change.
+    pub fn why_not_play(&self) -> Option<String> {
+        if self.run.divergence_message().is_some() {
+            return Some("the run diverged: press Reset".into());
+        }
+        self.run
+            .still()
+            .map(|why| format!("nothing here moves with steps: {why}"))
     }
 
     /// One animation frame: replay a slice of a shared link, or advance by
@@ -286,6 +314,36 @@ mod tests {
         }
         assert!(last.redraw, "the finished sweep is drawn");
         assert!(!s.frame(&clock, 50.0).redraw, "then nothing changes");
+    }
+
+    #[test]
+    fn a_corrected_value_is_said_on_load_and_after_a_change() {
+        let q = "?scene=md&cells=2&rc=2.5";
+        let Request::Scene(req) = parse(q) else {
+            panic!("{q}")
+        };
+        let s = Session::new(&req);
+        let notices = s.opening_notices(&req).join("\n");
+        assert!(notices.contains("rc"), "{notices}");
+        assert!(s
+            .query(false)
+            .contains(&format!("rc={}", s.run.params.number("rc"))));
+        assert!(s.run.params.number("rc") < 2.5);
+        let mut s = session("?scene=md");
+        let out = s.apply(Command::Set(vec![("cells".into(), "2".into())]));
+        assert!(out.notices.iter().any(|n| n.contains("rc")), "{out:?}");
+    }
+
+    #[test]
+    fn play_is_refused_in_a_still_view_with_the_reason() {
+        let mut s = session("?scene=remeshing&view=kernels");
+        let why = s.why_not_play().expect("the kernels view does not move");
+        let out = s.apply(Command::Play);
+        assert!(!s.playing);
+        assert!(
+            out.notices[0].contains("Play does nothing in this view"),
+            "{out:?} {why}"
+        );
     }
 
     #[test]

@@ -127,11 +127,17 @@ pub fn frame<DB: DrawingBackend>(
         sane(panel.y.min, panel.y.max),
     );
     if !panel.mesh {
+        // A colour bar's end labels are centred on the plot's top and bottom.
+        let inset = if panel.colorbar.is_some() {
+            0.5 * m.tick_line
+        } else {
+            0.0
+        };
         let plot = Rect::new(
             outer.x0 + m.pad,
-            top,
+            top + inset,
             outer.x1 - m.pad - reserve.right,
-            outer.y1 - m.pad - reserve.below,
+            outer.y1 - m.pad - reserve.below - inset,
         );
         if panel.equal_aspect {
             (x, y) = equalise(x, y, plot.width(), plot.height());
@@ -142,7 +148,7 @@ pub fn frame<DB: DrawingBackend>(
             title,
             x_ticks: Vec::new(),
             y_ticks: Vec::new(),
-            axis_bottom: plot.y1,
+            axis_bottom: plot.y1 + inset,
         };
     }
     // The top y label is centred on the plot's top edge: half of it sits above.

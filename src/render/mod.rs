@@ -18,6 +18,7 @@ pub mod layout;
 mod legend;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod native;
+pub mod range;
 pub mod text;
 pub mod ticks;
 

@@ -1,7 +1,7 @@
 //! A scene being run: the step counter, the divergence state, and the report
-//! in the JSON/CSV shape of the CLI contract (DESIGN.md).
+//! in the JSON/CSV shape of the CLI contract (README.md, "Command line").
 
-use super::{Observable, Params, Scene, SceneSpec, Series};
+use super::{Observable, Params, Reading, Scene, SceneSpec, Series};
 use crate::render::Figure;
 use serde_json::{json, Map, Value as Json};
 
@@ -14,14 +14,18 @@ pub enum Status {
 
 pub struct Run {
     pub spec: &'static SceneSpec,
+    /// The values in use (after the scene's corrections).
     pub params: Params,
     scene: Box<dyn Scene>,
     steps: u64,
     status: Status,
+    /// What the scene corrected in the values it was given, in words.
+    notes: Vec<String>,
 }
 
 impl Run {
-    pub fn new(spec: &'static SceneSpec, params: Params) -> Self {
+    pub fn new(spec: &'static SceneSpec, mut params: Params) -> Self {
+        let notes = (spec.settle)(&mut params);
         let scene = (spec.build)(&params);
         Run {
             spec,
@@ -29,13 +33,21 @@ impl Run {
             scene,
             steps: 0,
             status: Status::Ok,
+            notes,
         }
+    }
+
+    /// The scene's corrections of the values it was given (a cutoff
+    /// shortened to the box), for the page's notices and the report.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     /// New parameter values: kept in the running scene if only live ones
     /// changed and the scene takes them, else the scene starts over.
     /// True if the run went on.
-    pub fn reconfigure(&mut self, params: Params) -> bool {
+    pub fn reconfigure(&mut self, mut params: Params) -> bool {
+        let notes = (self.spec.settle)(&mut params);
         let only_live = self
             .params
             .iter()
@@ -46,8 +58,11 @@ impl Run {
         if kept {
             self.params = params;
         } else {
+            // Built from the settled values; settling them again would find
+            // nothing to say, and the notes are what the student must read.
             *self = Run::new(self.spec, params);
         }
+        self.notes = notes;
         kept
     }
 
@@ -114,6 +129,16 @@ impl Run {
         self.scene.drag(panel, x, y)
     }
 
+    /// Parameters the current choices make irrelevant, with why.
+    pub fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        self.scene.inactive()
+    }
+
+    /// Why stepping shows nothing in this view, if it does not.
+    pub fn still(&self) -> Option<&'static str> {
+        self.scene.still()
+    }
+
     /// "diverged at step k: reason", or None while the run is fine.
     pub fn divergence_message(&self) -> Option<String> {
         match &self.status {
@@ -122,7 +147,10 @@ impl Run {
         }
     }
 
-    pub fn report(&self, notes: Vec<String>) -> Report {
+    /// The report; `notes` are the caller's (values clamped while parsing),
+    /// the scene's own corrections follow them.
+    pub fn report(&self, mut notes: Vec<String>) -> Report {
+        notes.extend(self.notes.iter().cloned());
         Report {
             scene: self.spec.name,
             params: self
@@ -157,7 +185,7 @@ fn number(x: f64) -> Json {
 }
 
 impl Report {
-    /// The contract's JSON object (DESIGN.md, "Contracts").
+    /// The contract's JSON object (README.md, "Command line").
     pub fn to_json(&self) -> Json {
         let params: Map<String, Json> = self
             .params
@@ -167,7 +195,22 @@ impl Report {
         let observables: Map<String, Json> = self
             .observables
             .iter()
-            .map(|o| (o.name.clone(), number(o.value)))
+            .map(|o| (o.name.clone(), o.reading.json()))
+            .collect();
+        let missing: Map<String, Json> = self
+            .observables
+            .iter()
+            .filter_map(|o| Some((o.name.clone(), json!(o.reading.missing()?))))
+            .collect();
+        let units: Map<String, Json> = self
+            .observables
+            .iter()
+            .filter_map(|o| match o.reading {
+                Reading::Number { unit, .. } if !unit.is_empty() => {
+                    Some((o.name.clone(), json!(unit)))
+                }
+                _ => None,
+            })
             .collect();
         let series: Map<String, Json> = self
             .series
@@ -196,17 +239,25 @@ impl Report {
             "diverged_at": at,
             "reason": reason,
             "observables": observables,
+            "missing": missing,
+            "units": units,
             "series": series,
             "notes": self.notes,
         })
     }
 
-    /// CSV: the observables as a name,value table, then each series under a
-    /// `# series NAME` line, blocks separated by blank lines.
+    /// CSV: the observables as a name,value,unit,missing table (a yes/no
+    /// as yes or no, a missing value empty with its reason), then each
+    /// series under a `# series NAME` line, blocks separated by blank lines.
     pub fn to_csv(&self) -> String {
-        let mut out = String::from("# observables\nname,value\n");
+        let mut out = String::from("# observables\nname,value,unit,missing\n");
         for o in &self.observables {
-            out.push_str(&format!("{},{}\n", o.name, o.value));
+            let (value, unit, why) = match &o.reading {
+                Reading::Number { value, unit } => (value.to_string(), *unit, ""),
+                Reading::Flag(_) => (o.reading.text(), "", ""),
+                Reading::Missing(why) => (String::new(), "", why.as_str()),
+            };
+            out.push_str(&format!("{},{value},{unit},{}\n", o.name, csv_text(why)));
         }
         for s in &self.series {
             out.push_str(&series_csv(s));
@@ -224,6 +275,15 @@ pub fn series_csv(s: &Series) -> String {
         out.push('\n');
     }
     out
+}
+
+/// Text as one CSV cell (quoted if it holds a comma or a quote).
+fn csv_text(s: &str) -> String {
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 fn to_json_value(v: &super::Value) -> Json {

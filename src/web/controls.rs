@@ -16,14 +16,17 @@ const LINEAR_STEPS: f64 = 1000.0;
 /// clamp, a drag or a reset.
 pub enum Control {
     Range {
+        row: Element,
         spec: &'static ParamSpec,
         slider: HtmlInputElement,
         number: HtmlInputElement,
     },
     Choice {
+        row: Element,
         select: HtmlSelectElement,
     },
     Set {
+        row: Element,
         boxes: Vec<(&'static str, HtmlInputElement)>,
     },
 }
@@ -72,6 +75,7 @@ pub fn build(
             let (num, f) = (number.clone(), changed.clone());
             on(&number, "change", move |_| f(spec.name, num.value()));
             Control::Range {
+                row: row.clone(),
                 spec,
                 slider,
                 number,
@@ -91,7 +95,10 @@ pub fn build(
             append(&row, &select);
             let (s, f) = (select.clone(), changed.clone());
             on(&select, "change", move |_| f(spec.name, s.value()));
-            Control::Choice { select }
+            Control::Choice {
+                row: row.clone(),
+                select,
+            }
         }
         Kind::Set { options } => {
             let group = el("fieldset", "set", "");
@@ -121,7 +128,10 @@ pub fn build(
                 });
             }
             append(&row, &group);
-            Control::Set { boxes }
+            Control::Set {
+                row: row.clone(),
+                boxes,
+            }
         }
     };
     let help = el("p", "help", spec.help);
@@ -132,6 +142,30 @@ pub fn build(
 }
 
 impl Control {
+    fn row(&self) -> &Element {
+        match self {
+            Control::Range { row, .. } | Control::Choice { row, .. } | Control::Set { row, .. } => {
+                row
+            }
+        }
+    }
+
+    /// Greys the control out with the reason it does nothing now, or
+    /// restores it (it stays usable: a value set now counts later).
+    pub fn set_inactive(&self, why: Option<&str>) {
+        let row = self.row();
+        let shown = row.query_selector(".why").ok().flatten();
+        match (why, shown) {
+            (Some(w), Some(p)) => p.set_text_content(Some(w)),
+            (Some(w), None) => append(row, &el("p", "why", w)),
+            (None, Some(p)) => p.remove(),
+            (None, None) => {}
+        }
+        let _ = row
+            .class_list()
+            .toggle_with_force("inactive", why.is_some());
+    }
+
     /// Shows `value` in the inputs (no events fire).
     pub fn show(&self, value: &Value) {
         match (self, value) {
@@ -140,6 +174,7 @@ impl Control {
                     spec,
                     slider,
                     number,
+                    ..
                 },
                 Value::Number(x),
             ) => {
@@ -147,8 +182,8 @@ impl Control {
                 number.set_value(&crate::scenes::params::format_number(*x));
                 crate::web::dom::attr(slider, "aria-valuetext", &format!("{x} {}", spec.unit));
             }
-            (Control::Choice { select }, Value::Choice(c)) => select.set_value(c),
-            (Control::Set { boxes }, Value::Set(chosen)) => {
+            (Control::Choice { select, .. }, Value::Choice(c)) => select.set_value(c),
+            (Control::Set { boxes, .. }, Value::Set(chosen)) => {
                 for (name, b) in boxes {
                     b.set_checked(chosen.iter().any(|c| c == name));
                 }

@@ -30,3 +30,9 @@ export async function canvasPixels(page) {
 export async function readouts(page) {
   return page.locator('#readouts').innerText();
 }
+
+/// The bare value of readout NAME (its text carries the unit): a number,
+/// true/false, or null when missing.
+export async function value(page, name) {
+  return JSON.parse(await page.locator(`#obs-${name}`).getAttribute('data-value'));
+}

@@ -1,15 +1,15 @@
 // The integrators scene: it runs, every view reacts to scheme and problem,
 // and a work-precision sweep completes in slices with the page responsive.
-import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
+import { test, expect, sceneReady, canvasPixels, value } from './fixtures.mjs';
 
 test('loads clean, plays, and reports energy errors', async ({ watched }) => {
   const { page, errors, outside } = watched;
   await page.goto('./?scene=integrators&speed=20');
   await sceneReady(page);
   await page.locator('#play').click();
-  await expect.poll(async () => Number(await page.locator('#obs-steps').innerText())).toBeGreaterThan(100);
+  await expect.poll(async () => await value(page, 'steps')).toBeGreaterThan(100);
   await page.locator('#play').click();
-  const vv = Number(await page.locator('#obs-energy_error_velocity_verlet').innerText());
+  const vv = await value(page, 'energy_error_velocity_verlet');
   expect(vv).toBeGreaterThan(0);
   expect(vv).toBeLessThan(1e-2);
   expect(errors).toEqual([]);
@@ -35,7 +35,7 @@ test('switching scheme and problem updates the views and the URL', async ({ watc
   await page.locator('#param-view').selectOption('convergence');
   await expect.poll(() => canvasPixels(page)).not.toBe(before);
   await expect(page.locator('#obs-fitted_order_rk4')).toBeVisible({ timeout: 30_000 });
-  const rk4 = Number(await page.locator('#obs-fitted_order_rk4').innerText());
+  const rk4 = await value(page, 'fitted_order_rk4');
   expect(Math.abs(rk4 - 4)).toBeLessThan(0.3);
   expect(errors).toEqual([]);
 });
@@ -46,17 +46,20 @@ test('a work-precision sweep shows progress, keeps the page responsive, and comp
   await sceneReady(page);
   const progress = page.locator('#progress');
   await expect(progress).toBeVisible();
-  await expect(progress).toContainText('computing the sweep');
+  await expect(progress).toContainText(/timing runs|computing/);
+  // A static view: steps change nothing here, so Play and Step say so.
+  await expect(page.locator('#step')).toBeDisabled();
+  await expect(page.locator('#play')).toHaveAttribute('title', /nothing here moves with steps/);
   // Responsive while it computes: a click is answered within a frame or two.
   const t0 = Date.now();
-  await page.locator('#step').click();
-  await expect(page.locator('#obs-steps')).toHaveText('1');
+  await page.locator('#share').click();
+  await expect(page.locator('#share-link')).toHaveValue(/view=work-precision/);
   expect(Date.now() - t0).toBeLessThan(2000);
   // The picture mid-sweep: taken first, then the bar is checked to be still up.
   const during = await canvasPixels(page);
   expect(await progress.isVisible()).toBe(true);
   await expect(progress).toBeHidden({ timeout: 120_000 });
-  await expect(page.locator('#obs-sweep_progress')).toHaveText('1');
+  await expect.poll(() => value(page, 'sweep_progress'), { timeout: 60_000 }).toBe(1);
   expect(await canvasPixels(page)).not.toBe(during);
   expect(errors).toEqual([]);
 });

@@ -3,7 +3,8 @@
 // twins stay identical; the reversal experiment completes.
 import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
 
-const number = async (page, name) => Number(await page.locator(`#obs-${name}`).innerText());
+// The bare value of a readout (its text carries the unit).
+const number = async (page, name) => Number(await page.locator(`#obs-${name}`).getAttribute('data-value'));
 
 test('runs, the separation rises and the fit reports an exponent', async ({ watched }) => {
   const { page, errors, outside } = watched;
@@ -21,7 +22,7 @@ test('runs, the separation rises and the fit reports an exponent', async ({ watc
   await page.locator('#play').click();
   expect(await number(page, 'separation')).toBeGreaterThan(10 * early);
   expect(await canvasPixels(page)).not.toBe(before);
-  await expect(page.locator('#obs-identical')).toHaveText('0');
+  await expect(page.locator('#obs-identical')).toHaveText('no');
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);
 });
@@ -59,8 +60,8 @@ test('an unperturbed twin stays identical and the reversal experiment completes'
   await expect(page.locator('#progress')).toContainText('replaying the shared link');
   await expect(page.locator('#obs-steps')).toHaveText('300', { timeout: 60_000 });
   await expect(page.locator('#progress')).toContainText('running the reversal experiment', { timeout: 30_000 });
-  await expect(page.locator('#obs-identical')).toHaveText('1');
-  await expect(page.locator('#obs-separation')).toHaveText('0');
+  await expect(page.locator('#obs-identical')).toHaveText('yes');
+  expect(await number(page, 'separation')).toBe(0);
   // T = 0.125 sqrt(2)^k up to 4: eleven runs there and back.
   await expect(page.locator('#obs-reversal_done')).toHaveText('11', { timeout: 60_000 });
   const d = await number(page, 'reversal_d');

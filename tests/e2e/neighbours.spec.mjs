@@ -1,6 +1,6 @@
 // The neighbours scene: loads clean; N and method change the counts and
 // the picture; the cost-against-N plot fills in.
-import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
+import { test, expect, sceneReady, canvasPixels, value } from './fixtures.mjs';
 
 test('changing N and method changes the counts and the picture; the cost plot fills in', async ({ watched }) => {
   const { page, errors, outside } = watched;
@@ -21,7 +21,7 @@ test('changing N and method changes the counts and the picture; the cost plot fi
   const formula = await page.locator('#obs-all_pairs_formula').innerText();
   await expect(page.locator('#obs-pair_tests')).toHaveText(formula);
   expect(mesh).not.toBe(formula);
-  await expect(page.locator('#obs-cost_progress')).toHaveText('1', { timeout: 60_000 });
+  await expect.poll(() => value(page, 'cost_progress'), { timeout: 60_000 }).toBe(1);
   expect(errors).toEqual([]);
   expect(outside).toEqual([]);
 });

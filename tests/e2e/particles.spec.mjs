@@ -1,5 +1,5 @@
 // The mollifiers and remeshing scenes: they load clean and react.
-import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
+import { test, expect, sceneReady, canvasPixels, value } from './fixtures.mjs';
 
 test('mollifiers: loads clean, eps changes the picture, the sweep completes', async ({ watched }) => {
   const { page, errors, outside } = watched;
@@ -33,10 +33,10 @@ test('remeshing: remesh interval 0 against 1 changes the error readout', async (
   const { page, errors } = watched;
   await page.goto('./?scene=remeshing&flow=vortex&remesh_every=0&steps=60');
   await sceneReady(page);
-  const never = Number(await page.locator('#obs-l2_error').innerText());
+  const never = await value(page, 'l2_error');
   await page.goto('./?scene=remeshing&flow=vortex&remesh_every=1&steps=60');
   await sceneReady(page);
-  const always = Number(await page.locator('#obs-l2_error').innerText());
+  const always = await value(page, 'l2_error');
   expect(never).toBeGreaterThan(1.2 * always);
   await expect(page.locator('#obs-remeshes')).toHaveText('60');
   expect(errors).toEqual([]);
@@ -47,7 +47,7 @@ test("remeshing: Beale's view reports its iterations and reacts to the overlap",
   await page.goto('./?scene=remeshing&view=beale&overlap=0.8');
   await sceneReady(page);
   await expect(page.locator('#obs-beale_iterations')).toBeVisible();
-  const tight = Number(await page.locator('#obs-beale_iterations').innerText());
+  const tight = await value(page, 'beale_iterations');
   expect(tight).toBeLessThan(500);
   const before = await canvasPixels(page);
   await page.locator('#param-overlap').fill('1.5');

@@ -4,7 +4,7 @@ import { test, expect, sceneReady, canvasPixels } from './fixtures.mjs';
 
 test('loads clean; changing digits changes the lost-digits display and the U-curve', async ({ watched }) => {
   const { page, errors, outside } = watched;
-  await page.goto('./?scene=roundoff&t_final=0.3&scheme=euler,leapfrog');
+  await page.goto('./?scene=roundoff&t_final=0.3&scheme=euler,staggered_leapfrog');
   await sceneReady(page);
   await expect(page.locator('#obs-digits_survive')).toHaveText('2');
   await expect(page.locator('#progress')).toBeHidden({ timeout: 60_000 });

@@ -6,47 +6,51 @@
 //! far each has drifted from its twin, and the reversal experiment.
 
 mod figure;
+mod readings;
 mod view;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::choice::Switch;
+use crate::choice_enum;
+use crate::integrators::catalogue::options;
+use crate::integrators::Scheme;
 use crate::lyapunov::exponent::{self, Fit};
 use crate::lyapunov::liquid::{self, Liquid};
 use crate::lyapunov::reversal::Reversal;
 use crate::lyapunov::twins::{Precision, Twins};
-use crate::md::nve::Scheme;
+use crate::md::lattice::simple_cubic_geometry;
+use crate::md::nve::SCHEMES;
 use crate::md::{Cutoff, LennardJones};
 use crate::render::Figure;
 use std::cell::Cell;
 
-const TWIN: &[(&str, &str)] = &[
-    ("perturbed", "two velocities changed by ±eps"),
-    ("identical", "identical (eps = 0, same seed)"),
-];
-const SCHEMES: &[(&str, &str)] = &[
-    ("velocity_verlet", "velocity Verlet"),
-    ("position_verlet", "position Verlet"),
-    ("rk4", "RK4 (not reversible)"),
-];
-const PRECISIONS: &[(&str, &str)] = &[
-    ("f64", "both f64"),
-    ("f32", "both f32"),
-    ("f32_twin", "reference f64, twin f32"),
-];
-const WINDOW: &[(&str, &str)] = &[
-    ("auto", "automatic"),
-    ("manual", "from / to below (drag on the plot)"),
-];
-const SWITCH: &[(&str, &str)] = &[("off", "off"), ("on", "on")];
+choice_enum! {
+    /// The twin: perturbed, or the same state (it must stay equal bit for bit).
+    pub enum Twin {
+        Perturbed = ("perturbed", "two velocities changed by ±eps"),
+        Identical = ("identical", "identical (eps = 0, same seed)"),
+    }
+}
+
+choice_enum! {
+    /// Where the exponent is fitted.
+    pub enum FitWindow {
+        Auto = ("auto", "automatic"),
+        Manual = ("manual", "from / to below (drag on the plot)"),
+    }
+}
+
+const SCHEME_OPTIONS: [(&str, &str); SCHEMES.len()] = options(SCHEMES);
 
 static PARAMS: [ParamSpec; 20] = [
     ParamSpec::number("eps", "perturbation eps", "1e-10", 1e-14, 1e-2)
         .log()
         .help("Added to v_x of atom 0 and subtracted from atom N/2 (the momentum stays zero)."),
-    ParamSpec::choice("twin", "twin", "perturbed", TWIN)
+    ParamSpec::choice("twin", "twin", "perturbed", &Twin::OPTIONS)
         .help("Identical: the twin is the same state; it must stay equal bit for bit."),
-    ParamSpec::choice("scheme", "integrator", "velocity_verlet", SCHEMES)
+    ParamSpec::choice("scheme", "integrator", "velocity_verlet", &SCHEME_OPTIONS)
         .help("Both copies use it (notes sec.7.1)."),
-    ParamSpec::choice("precision", "precision", "f64", PRECISIONS)
+    ParamSpec::choice("precision", "precision", "f64", &Precision::OPTIONS)
         .help("The arithmetic of the two copies; f64 against f32 separates even identical twins."),
     ParamSpec::number("dt", "time step dt", "0.005", 5e-4, 0.02)
         .log()
@@ -57,14 +61,14 @@ static PARAMS: [ParamSpec; 20] = [
         .help("Near the triple point: 0.8442."),
     ParamSpec::number("temperature", "temperature", "0.72", 0.3, 3.0)
         .help("Set while the lattice melts, then left free (NVE)."),
-    ParamSpec::number("rc", "cutoff rc", "2.5", 2.0, 4.0)
-        .help("Energy-shifted cut (at most half the box)."),
+    ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 4.0)
+        .help("Energy-shifted cut; at most half the box (a longer one is shortened, with a note)."),
     ParamSpec::number("equilibrate", "melting time", "2", 0.0, 20.0)
         .unit("τ")
         .help("Velocity Verlet with velocities rescaled every 10 steps, before t = 0."),
     ParamSpec::integer("seed", "seed", "1", 0.0, 1e9)
         .help("Velocities (and vacancies when N is not a cube)."),
-    ParamSpec::choice("window", "fit window", "auto", WINDOW)
+    ParamSpec::choice("window", "fit window", "auto", &FitWindow::OPTIONS)
         .live()
         .help("Auto: from t = 1 until D reaches N/1000 (a thirtieth of an atom each)."),
     ParamSpec::number("fit_from", "fit from", "1", 0.0, 200.0)
@@ -81,7 +85,7 @@ static PARAMS: [ParamSpec; 20] = [
         .unit("τ")
         .live()
         .help("For the notes' rule eps ~ δmax e^(-λ t_max)."),
-    ParamSpec::choice("reversal", "reversal experiment", "off", SWITCH)
+    ParamSpec::switch("reversal", "reversal experiment", Switch::Off)
         .help("Forward T, reverse velocities, back T; runs in the background."),
     ParamSpec::number("reversal_t", "reversal up to T", "4", 0.25, 16.0)
         .unit("τ")
@@ -99,10 +103,16 @@ pub const SPEC: SceneSpec = SceneSpec {
     name: "lyapunov",
     title: "Lyapunov instability",
     lesson: "Two copies of a Lennard-Jones liquid, 1e-10 apart: the separation grows like e^(2λt), so every trajectory is predictable only up to a horizon.",
+    try_this: "Press Play and watch the separation D climb the log axis in a straight line, e^(2λt), until it bends over at the box scale; drag the shaded window's edges to refit λ. Then set twin = identical: D stays exactly 0, step after step.",
+    units: super::lj::UNITS_3D,
     notes: "ch.1 sec.7.3, Example 1.5",
     params: &PARAMS,
     thumbnail: (200, 1),
     speed: 8,
+    settle: |p| {
+        let g = simple_cubic_geometry(p.number("atoms") as usize, p.number("density"));
+        super::lj::settle_cutoff(p, &g)
+    },
     build: |p| Box::new(Lyapunov::new(p)),
 };
 
@@ -129,28 +139,11 @@ pub struct Lyapunov {
     edge: f64,
 }
 
-fn scheme(p: &Params) -> Scheme {
-    match p.choice("scheme") {
-        "position_verlet" => Scheme::PositionVerlet,
-        "rk4" => Scheme::Rk4,
-        _ => Scheme::VelocityVerlet,
-    }
-}
-
-fn precision(p: &Params) -> Precision {
-    match p.choice("precision") {
-        "f32" => Precision::Single,
-        "f32_twin" => Precision::SingleTwin,
-        _ => Precision::Double,
-    }
-}
-
 impl Lyapunov {
     pub fn new(p: &Params) -> Self {
         let atoms = p.number("atoms") as usize;
         let edge = libm::cbrt(atoms as f64 / p.number("density"));
-        // The minimum image needs rc below half the box.
-        let rc = p.number("rc").min(0.49 * edge);
+        let rc = p.number("rc");
         let l = Liquid {
             atoms,
             density: p.number("density"),
@@ -160,13 +153,13 @@ impl Lyapunov {
             equilibrate: p.number("equilibrate"),
             dt: p.number("dt"),
         };
-        let eps = if p.choice("twin") == "identical" {
-            0.0
-        } else {
-            p.number("eps")
+        let eps = match p.pick::<Twin>("twin") {
+            Twin::Identical => 0.0,
+            Twin::Perturbed => p.number("eps"),
         };
-        let started = liquid::prepare(&l)
-            .and_then(|s| Twins::new(&s, l.lj, scheme(p), l.dt, precision(p), eps));
+        let (scheme, precision) = (p.pick::<Scheme>("scheme"), p.pick::<Precision>("precision"));
+        let started =
+            liquid::prepare(&l).and_then(|s| Twins::new(&s, l.lj, scheme, l.dt, precision, eps));
         let mut scene = Lyapunov {
             twins: None,
             failure: None,
@@ -183,7 +176,7 @@ impl Lyapunov {
         scene.retune(p);
         match started {
             Ok(twins) => {
-                if p.choice("reversal") == "on" {
+                if p.flag("reversal") {
                     scene.reversal = Some(Reversal::new(
                         twins.reference.as_ref(),
                         twins.geometry,
@@ -234,26 +227,6 @@ impl Lyapunov {
         self.fit_cache.set(Some((key, fit)));
         fit
     }
-
-    pub fn twins(&self) -> Option<&Twins> {
-        self.twins.as_ref()
-    }
-
-    pub fn reversal(&self) -> Option<&Reversal> {
-        self.reversal.as_ref()
-    }
-
-    pub fn edge(&self) -> f64 {
-        self.edge
-    }
-
-    pub fn delta_max(&self) -> f64 {
-        self.delta_max
-    }
-
-    pub fn energies(&self) -> &[[f64; 5]] {
-        &self.energies
-    }
 }
 
 impl Scene for Lyapunov {
@@ -270,8 +243,10 @@ impl Scene for Lyapunov {
     }
 
     fn retune(&mut self, p: &Params) -> bool {
-        self.window =
-            (p.choice("window") == "manual").then(|| (p.number("fit_from"), p.number("fit_to")));
+        self.window = match p.pick::<FitWindow>("window") {
+            FitWindow::Manual => Some((p.number("fit_from"), p.number("fit_to"))),
+            FitWindow::Auto => None,
+        };
         self.delta_max = p.number("delta_max");
         self.t_max = p.number("t_max");
         self.camera = view::Camera::new(p.number("yaw"), p.number("pitch"));
@@ -279,7 +254,7 @@ impl Scene for Lyapunov {
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
-        self.reversal.as_mut()?.work(clock, budget_ms)
+        crate::work::slice(self.reversal.as_mut()?, clock, budget_ms)
     }
 
     fn work_label(&self) -> &'static str {
@@ -287,99 +262,24 @@ impl Scene for Lyapunov {
     }
 
     fn observables(&self) -> Vec<Observable> {
-        let Some(tw) = &self.twins else {
-            return Vec::new();
-        };
-        let fit = self.fit();
-        let lambda = fit.map_or(f64::NAN, |f| f.lambda);
-        let (from, to) = fit.map_or((f64::NAN, f64::NAN), |f| f.window);
-        let e = self.energies.last().copied().unwrap_or([f64::NAN; 5]);
-        let e0 = self.energies.first().copied().unwrap_or([f64::NAN; 5]);
-        let reversal = self.reversal.as_ref();
-        let mut out = vec![
-            Observable::new("t", "time since the twins split", tw.steps as f64 * tw.dt),
-            Observable::new(
-                "separation",
-                "separation D = Σ|r_i - r'_i|²",
-                tw.separation(),
-            ),
-            Observable::new("lambda", "Lyapunov exponent λ (fit)", lambda),
-            Observable::new("fit_from", "fit window from", from),
-            Observable::new("fit_to", "fit window to", to),
-            Observable::new(
-                "horizon",
-                "horizon ln(δmax/eps)/λ",
-                exponent::horizon(lambda, self.delta_max, self.eps),
-            ),
-            Observable::new(
-                "horizon_measured",
-                "time √D reached δmax",
-                exponent::measured_horizon(&tw.history, self.delta_max).unwrap_or(f64::NAN),
-            ),
-            Observable::new(
-                "eps_for_t_max",
-                "eps ~ δmax e^(-λ t_max)",
-                exponent::tolerable_perturbation(lambda, self.delta_max, self.t_max),
-            ),
-            Observable::new(
-                "identical",
-                "twins equal bit for bit (1 = yes)",
-                if tw.identical() { 1.0 } else { 0.0 },
-            ),
-            Observable::new("temperature", "temperature (reference)", e[3]),
-            Observable::new("temperature_twin", "temperature (twin)", e[4]),
-            Observable::new("energy", "energy per atom (reference)", e[1]),
-            Observable::new("energy_twin", "energy per atom (twin)", e[2]),
-            Observable::new("energy_drift", "energy per atom since t = 0", e[1] - e0[1]),
-            Observable::new(
-                "force_evaluations",
-                "force evaluations (both copies)",
-                (tw.reference.evaluations() + tw.twin.evaluations()) as f64,
-            ),
-        ];
-        if let Some(r) = reversal {
-            out.push(Observable::new(
-                "reversal_done",
-                "reversal runs finished",
-                r.results.len() as f64,
-            ));
-            if let Some(&(t, d)) = r.results.last() {
-                out.push(Observable::new("reversal_t", "longest reversal T", t));
-                out.push(Observable::new("reversal_d", "D after T and back", d));
-            }
-        }
-        out
+        readings::all(self)
     }
 
     fn series(&self) -> Vec<Series> {
-        let Some(tw) = &self.twins else {
-            return Vec::new();
-        };
-        let fit = self.fit();
-        let mut out = vec![
-            Series {
-                name: "separation".into(),
-                columns: ["t", "D", "fit"].map(String::from).to_vec(),
-                rows: tw
-                    .history
-                    .iter()
-                    .map(|&(t, d)| vec![t, d, fit.map_or(f64::NAN, |f| f.at(t))])
-                    .collect(),
-            },
-            Series {
-                name: "energy".into(),
-                columns: ["t", "e_ref", "e_twin", "temp_ref", "temp_twin"]
-                    .map(String::from)
-                    .to_vec(),
-                rows: self.energies.iter().map(|e| e.to_vec()).collect(),
-            },
-        ];
-        if let Some(r) = &self.reversal {
-            out.push(Series {
-                name: "reversal".into(),
-                columns: ["T", "D"].map(String::from).to_vec(),
-                rows: r.results.iter().map(|&(t, d)| vec![t, d]).collect(),
-            });
+        readings::series(self)
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        let mut out = Vec::new();
+        if self.eps == 0.0 {
+            out.push(("eps", "the identical twin is not perturbed"));
+        }
+        if self.window.is_none() {
+            out.push(("fit_from", "the automatic window chooses its own start"));
+            out.push(("fit_to", "the automatic window chooses its own end"));
+        }
+        if self.reversal.is_none() {
+            out.push(("reversal_t", "the reversal experiment is off"));
         }
         out
     }

@@ -1,9 +1,13 @@
 //! The neighbours scene's figure: the gas with the cells and a picked
 //! atom's candidates, and the measured cost against N.
 
-use super::cost::SIZES;
-use super::{Neighbours, METHODS};
+use super::Neighbours;
+use crate::md::cost::{BATCH_MS, SIZES};
+use crate::md::geometry::Cells;
+use crate::md::neighbours::Search;
+use crate::render::range::decades;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::work::Sliced;
 
 pub fn build(s: &Neighbours) -> Figure {
     Figure {
@@ -17,56 +21,16 @@ fn gas(s: &Neighbours) -> Panel {
     let rc = s.problem.lj.rc;
     let me = (pos[2 * s.atom], pos[2 * s.atom + 1]);
     let mut items = Vec::new();
+    let g = &s.problem.geometry;
     let near = |p: &[f64], r: f64| {
-        let dx = p[0] - me.0 - lx * ((p[0] - me.0) / lx).round();
-        let dy = p[1] - me.1 - ly * ((p[1] - me.1) / ly).round();
+        let (dx, dy) = (
+            g.minimum_image(0, p[0] - me.0),
+            g.minimum_image(1, p[1] - me.1),
+        );
         dx * dx + dy * dy < r * r
     };
-    if let Some(c) = s.cells().filter(|_| s.method != "all_pairs") {
-        let (sx, sy) = (c.side[0], c.side[1]);
-        let mut grid = Vec::new();
-        for i in 0..=c.m[0] {
-            grid.extend([
-                (i as f64 * sx, 0.0),
-                (i as f64 * sx, ly),
-                (f64::NAN, f64::NAN),
-            ]);
-        }
-        for j in 0..=c.m[1] {
-            grid.extend([
-                (0.0, j as f64 * sy),
-                (lx, j as f64 * sy),
-                (f64::NAN, f64::NAN),
-            ]);
-        }
-        // The picked atom's 3 x 3 block of cells (drawn where it wraps, too).
-        let (ci, cj) = ((me.0 / sx) as i64, (me.1 / sy) as i64);
-        let mut block = Vec::new();
-        for di in -1..=1 {
-            for dj in -1..=1 {
-                let (i, j) = (
-                    (ci + di).rem_euclid(c.m[0] as i64),
-                    (cj + dj).rem_euclid(c.m[1] as i64),
-                );
-                block.push([
-                    i as f64 * sx,
-                    j as f64 * sy,
-                    (i + 1) as f64 * sx,
-                    (j + 1) as f64 * sy,
-                ]);
-            }
-        }
-        items.push(Item::Rects {
-            rects: block,
-            color: Rgba::palette(4).with_alpha(0.25),
-            label: Some("its 9 cells".into()),
-        });
-        items.push(Item::Line {
-            points: grid,
-            color: Rgba(150, 150, 150, 0.7),
-            width: 1,
-            label: None,
-        });
+    if let Some(c) = s.cells().filter(|_| s.method != Search::AllPairs) {
+        items.extend(cell_items(&c, me, (lx, ly)));
     }
     let all: Vec<(f64, f64)> = pos.chunks(2).map(|p| (p[0], p[1])).collect();
     let size = if all.len() > 4000 { 1 } else { 2 };
@@ -110,12 +74,12 @@ fn gas(s: &Neighbours) -> Panel {
         title: format!(
             "{} atoms, {}; step {}",
             s.system.atoms(),
-            s.method.replace('_', " "),
+            s.method.label(),
             s.steps
         ),
         frame: [0.0, 0.0, 0.55, 1.0],
-        x: Axis::linear("x", 0.0, lx),
-        y: Axis::linear("y", 0.0, ly),
+        x: Axis::linear("x (σ)", 0.0, lx),
+        y: Axis::linear("y (σ)", 0.0, ly),
         equal_aspect: true,
         mesh: false,
         items,
@@ -127,39 +91,17 @@ fn cost(s: &Neighbours) -> Panel {
     let xs: Vec<f64> = SIZES.iter().map(|n| log10(*n as f64)).collect();
     let mut items = Vec::new();
     let mut ys = Vec::new();
-    for (m, (_, label)) in METHODS.iter().enumerate() {
+    for (m, search) in Search::ALL.iter().enumerate() {
+        let label = search.label();
         let pts: Vec<(f64, f64)> = xs
             .iter()
             .zip(&s.cost.ms[m])
             .map(|(x, t)| (*x, log10(*t)))
             .collect();
         ys.extend(pts.iter().map(|p| p.1));
-        items.push(Item::Markers {
-            points: pts.clone(),
-            color: Rgba::palette(m),
-            size: 3,
-            label: None,
-        });
-        items.push(Item::Line {
-            points: pts,
-            color: Rgba::palette(m),
-            width: 2,
-            label: Some(label.to_string()),
-        });
+        items.extend(Item::marked_line(pts, m, Some(label.to_string())));
     }
-    let finite: Vec<f64> = ys.iter().copied().filter(|v| v.is_finite()).collect();
-    let (lo, hi) = if finite.is_empty() {
-        (-3.0, 1.0)
-    } else {
-        (
-            finite.iter().copied().fold(f64::INFINITY, f64::min).floor(),
-            finite
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max)
-                .ceil(),
-        )
-    };
+    let (lo, hi) = decades(ys, f64::NEG_INFINITY, (-3.0, 1.0));
     // Slopes 2 and 1 through the lower left corner.
     let (x0, x1) = (xs[0], xs[xs.len() - 1]);
     for (slope, label) in [(2.0, "slope 2"), (1.0, "slope 1")] {
@@ -170,14 +112,16 @@ fn cost(s: &Neighbours) -> Panel {
             label: Some(label.into()),
         });
     }
-    let note = if s.cost.progress() < 1.0 {
-        format!(" (measuring: {:.0}%)", 100.0 * s.cost.progress())
-    } else {
+    let note = if s.cost.done() {
         String::new()
+    } else {
+        format!(" (measuring: {:.0}%)", 100.0 * s.cost.progress())
     };
     Panel {
         id: "cost",
-        title: format!("time per force evaluation against N, measured here{note}"),
+        title: format!(
+            "time per force evaluation against N, measured here in batches of {BATCH_MS} ms{note}"
+        ),
         frame: [0.55, 0.0, 1.0, 1.0],
         x: Axis::log10("N", x0 - 0.1, x1 + 0.1),
         y: Axis::log10("ms", lo, hi.max(lo + 1.0)),
@@ -186,4 +130,54 @@ fn cost(s: &Neighbours) -> Panel {
         items,
         ..Panel::default()
     }
+}
+
+/// The chaining mesh's cells, and the picked atom's 3 x 3 block of them
+/// (drawn where it wraps, too).
+fn cell_items(c: &Cells, me: (f64, f64), (lx, ly): (f64, f64)) -> Vec<Item> {
+    let mut items = Vec::new();
+    let (sx, sy) = (c.side[0], c.side[1]);
+    let mut grid = Vec::new();
+    for i in 0..=c.m[0] {
+        grid.extend([
+            (i as f64 * sx, 0.0),
+            (i as f64 * sx, ly),
+            (f64::NAN, f64::NAN),
+        ]);
+    }
+    for j in 0..=c.m[1] {
+        grid.extend([
+            (0.0, j as f64 * sy),
+            (lx, j as f64 * sy),
+            (f64::NAN, f64::NAN),
+        ]);
+    }
+    let (ci, cj) = ((me.0 / sx) as i64, (me.1 / sy) as i64);
+    let mut block = Vec::new();
+    for di in -1..=1 {
+        for dj in -1..=1 {
+            let (i, j) = (
+                (ci + di).rem_euclid(c.m[0] as i64),
+                (cj + dj).rem_euclid(c.m[1] as i64),
+            );
+            block.push([
+                i as f64 * sx,
+                j as f64 * sy,
+                (i + 1) as f64 * sx,
+                (j + 1) as f64 * sy,
+            ]);
+        }
+    }
+    items.push(Item::Rects {
+        rects: block,
+        color: Rgba::palette(4).with_alpha(0.25),
+        label: Some("its 9 cells".into()),
+    });
+    items.push(Item::Line {
+        points: grid,
+        color: Rgba(150, 150, 150, 0.7),
+        width: 1,
+        label: None,
+    });
+    items
 }

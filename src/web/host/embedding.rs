@@ -58,12 +58,11 @@ impl Host {
 
     /// The state: scene, steps, playing, status, parameters, observables.
     pub fn state_json(&self) -> Value {
-        let number = |x: f64| serde_json::Number::from_f64(x).map_or(Value::Null, Into::into);
         let run = &self.session.run;
         let observables: serde_json::Map<String, Value> = run
             .observables()
             .into_iter()
-            .map(|o| (o.name, number(o.value)))
+            .map(|o| (o.name, o.reading.json()))
             .collect();
         let params: serde_json::Map<String, Value> = run
             .params

@@ -41,6 +41,8 @@ pub struct Host {
     text_sizes: TextSizes,
     /// The readout rows shown: observable name, its output element, its text.
     readout_cells: RefCell<Vec<(String, web_sys::Element, String)>>,
+    /// The bare values shown (each readout's data-value), row by row.
+    readout_values: RefCell<Vec<String>>,
     /// Running means of the milliseconds a frame spends stepping and drawing.
     costs: (f64, f64),
     /// Inside a frame: the state is posted to the embedding page.
@@ -74,6 +76,7 @@ pub fn mount_with(root: &web_sys::Element, req: SceneRequest, ids: Ids) -> Share
         layouts: Vec::new(),
         text_sizes: TextSizes::default(),
         readout_cells: RefCell::new(Vec::new()),
+        readout_values: RefCell::new(Vec::new()),
         costs: (0.0, 0.0),
         framed: messages::framed(),
         last_post: f64::NEG_INFINITY,
@@ -103,7 +106,7 @@ pub fn mount_with(root: &web_sys::Element, req: SceneRequest, ids: Ids) -> Share
     messages::listen(&host);
     {
         let h = host.borrow();
-        h.show_notices(&req.notices);
+        h.show_notices(&h.session.opening_notices(&req));
         h.sync_controls();
         h.update_url();
         h.update_play();
@@ -174,11 +177,16 @@ impl Host {
         self.els.page.remove();
     }
 
+    /// The controls show the values in use, and grey out (saying why)
+    /// the parameters the current choices make irrelevant.
     fn sync_controls(&self) {
+        let inactive = self.session.run.inactive();
         for (name, c) in &self.controls {
             if let Some(v) = self.session.run.params.get(name) {
                 c.show(v);
             }
+            let why = inactive.iter().find(|(n, _)| n == name).map(|(_, w)| *w);
+            c.set_inactive(why);
         }
     }
 
@@ -199,9 +207,9 @@ impl Host {
             "aria-pressed",
             if playing { "true" } else { "false" },
         );
-        let stopped = self.session.run.divergence_message().is_some();
+        let why = self.session.why_not_play();
         for b in [&t.play, &t.step] {
-            super::dom::set_disabled(b, stopped, "the run diverged: press Reset");
+            super::dom::set_disabled(b, why.is_some(), why.as_deref().unwrap_or(""));
         }
     }
 

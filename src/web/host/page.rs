@@ -122,6 +122,15 @@ fn header(spec: &SceneSpec) -> Element {
     append(&head, &el("h1", "", spec.title));
     let lesson = format!("{} (notes {})", spec.lesson, spec.notes);
     append(&head, &el("p", "lesson", &lesson));
+    if !spec.units.is_empty() {
+        append(&head, &el("p", "units", &format!("Units: {}", spec.units)));
+    }
+    if !spec.try_this.is_empty() {
+        let try_this = el("p", "try", "");
+        append(&try_this, &el("strong", "", "Try this: "));
+        append(&try_this, &el("span", "", spec.try_this));
+        append(&head, &try_this);
+    }
     head
 }
 

@@ -9,56 +9,53 @@ impl Host {
     /// then only their changed texts are set, so a frame does not rebuild
     /// (and re-lay out) the readout panel.
     pub(super) fn render_readouts(&self) {
+        let steps = self.session.run.steps().to_string();
         let mut values = vec![(
             "steps".to_string(),
             "step".to_string(),
-            self.session.run.steps().to_string(),
+            steps.clone(),
+            steps,
         )];
-        values.extend(
-            self.session
-                .run
-                .observables()
-                .into_iter()
-                .map(|o| (o.name, o.label, format_readout(o.value))),
-        );
+        // The text a student reads, and the bare value (data-value) a
+        // script reads.
+        values.extend(self.session.run.observables().into_iter().map(|o| {
+            let value = o.reading.json().to_string();
+            (o.name, o.label, o.reading.text(), value)
+        }));
         let mut shown = self.readout_cells.borrow_mut();
         let same_rows = shown.len() == values.len()
             && shown
                 .iter()
                 .zip(&values)
                 .all(|((name, _, _), v)| *name == v.0);
+        let mut shown_values = self.readout_values.borrow_mut();
         if !same_rows {
             self.els.readouts.set_inner_html("");
             shown.clear();
-            for (name, label, text) in values {
+            shown_values.clear();
+            for (name, label, text, value) in values {
                 let row = el("div", "readout", "");
                 append(&row, &el("span", "name", &label));
                 let out = el("output", "", &text);
                 attr(&out, "id", &self.ids.of(&format!("obs-{name}")));
+                attr(&out, "data-value", &value);
                 append(&row, &out);
                 append(&self.els.readouts, &row);
                 shown.push((name, out, text));
+                shown_values.push(value);
             }
             return;
         }
-        for ((_, out, last), (_, _, text)) in shown.iter_mut().zip(values) {
+        let rows = shown.iter_mut().zip(shown_values.iter_mut());
+        for (((_, out, last), last_value), (_, _, text, value)) in rows.zip(values) {
             if *last != text {
                 out.set_text_content(Some(&text));
                 *last = text;
             }
+            if *last_value != value {
+                attr(out, "data-value", &value);
+                *last_value = value;
+            }
         }
-    }
-}
-
-fn format_readout(x: f64) -> String {
-    if !x.is_finite() {
-        "not computed".into()
-    } else if x != 0.0 && (x.abs() < 1e-3 || x.abs() >= 1e6) {
-        format!("{x:.6e}")
-    } else {
-        format!("{:.6}", x)
-            .trim_end_matches('0')
-            .trim_end_matches('.')
-            .to_string()
     }
 }
