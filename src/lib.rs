@@ -18,6 +18,7 @@ pub mod render;
 pub mod roundoff;
 pub mod scenes;
 pub mod stability;
+pub mod vortex;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -57,7 +57,9 @@ impl Scheme {
         Scheme::ALL.into_iter().find(|s| s.name() == name)
     }
 
-    fn tableau(self) -> &'static ButcherTableau {
+    /// The Butcher tableau (Euler's one stage; RK2 and RK4 from
+    /// `stability::runge_kutta`).
+    pub fn tableau(self) -> &'static ButcherTableau {
         match self {
             Scheme::Euler => &EULER,
             Scheme::Rk2 => &HEUN_RK2,

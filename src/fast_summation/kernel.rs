@@ -50,6 +50,28 @@ impl Smoothing {
             | Smoothing::HighOrderAlgebraic { core } => core,
         }
     }
+
+    /// The blob's vorticity zeta_eps(r) (its integral is 1), the source of
+    /// the field: q_eps(r) = int_0^r 2 pi s zeta ds, so zeta = (1/pi)
+    /// dq/d(r^2). None for the point kernel (a delta).
+    pub fn vorticity(&self, r2: f64) -> Option<f64> {
+        let pi = std::f64::consts::PI;
+        match *self {
+            Smoothing::Point => None,
+            Smoothing::Gaussian { core } => {
+                let e2 = core * core;
+                Some(libm::exp(-r2 / e2) / (pi * e2))
+            }
+            Smoothing::RosenheadMoore { core } => {
+                let (d2, s) = (core * core, r2 + core * core);
+                Some(d2 / (pi * s * s))
+            }
+            Smoothing::HighOrderAlgebraic { core } => {
+                let (d2, s) = (core * core, r2 + core * core);
+                Some(2.0 * d2 * d2 / (pi * s * s * s))
+            }
+        }
+    }
 }
 
 impl Kernel for Smoothing {

@@ -1,0 +1,435 @@
+//! The flows of issue 15, each a preset with its known answer: particles,
+//! domain, the answer, and the run settings that suit it (a scene may
+//! change any of them).
+
+use super::config::Config;
+use super::known::Known;
+use super::particles::{cell_fraction, Domain, Particles};
+use super::remesh::Remeshing;
+use super::schemes::Scheme;
+use super::solver::SolverKind;
+use super::viscous::Diffusion;
+use crate::fast_summation::Smoothing;
+use crate::kernels::Kernel;
+use std::f64::consts::PI;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    LambOseen,
+    CoRotating,
+    Merger,
+    Dipole,
+    Kirchhoff,
+    KirchhoffUnstable,
+    Sheet,
+    Sandbox,
+}
+
+/// A flow's numbers (each preset reads the ones it needs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowParams {
+    /// Gamma of each vortex (Lamb-Oseen, pairs, the sandbox's blobs).
+    pub circulation: f64,
+    /// Core radius a of a Gaussian vortex, omega ~ e^(-r^2/a^2).
+    pub core: f64,
+    /// Distance d between a pair's centres.
+    pub separation: f64,
+    /// Kirchhoff: a / b (area pi a b = pi), uniform vorticity omega, and an
+    /// m = 3 wave of this relative amplitude on the edge.
+    pub aspect: f64,
+    pub omega: f64,
+    pub perturbation: f64,
+    /// Lattice spacing h, blob core eps = overlap h.
+    pub spacing: f64,
+    pub overlap: f64,
+    /// Gaussian vortices are sampled out to extent a.
+    pub extent: f64,
+    /// Krasny's delta and the sheet's N points.
+    pub delta: f64,
+    pub points: usize,
+    /// The sandbox: a periodic box of this side, or 0 for the plane.
+    pub box_side: f64,
+}
+
+/// A flow ready to run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flow {
+    pub preset: Preset,
+    pub particles: Particles,
+    pub domain: Domain,
+    pub known: Known,
+    pub config: Config,
+    /// The sheet's Lagrangian parameter G_j per particle.
+    pub sheet_parameter: Option<Vec<f64>>,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 8] = [
+        Preset::LambOseen,
+        Preset::CoRotating,
+        Preset::Merger,
+        Preset::Dipole,
+        Preset::Kirchhoff,
+        Preset::KirchhoffUnstable,
+        Preset::Sheet,
+        Preset::Sandbox,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::LambOseen => "lamb_oseen",
+            Preset::CoRotating => "co_rotating",
+            Preset::Merger => "merger",
+            Preset::Dipole => "dipole",
+            Preset::Kirchhoff => "kirchhoff",
+            Preset::KirchhoffUnstable => "kirchhoff_unstable",
+            Preset::Sheet => "sheet",
+            Preset::Sandbox => "sandbox",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Preset::LambOseen => "Lamb-Oseen vortex (viscous decay)",
+            Preset::CoRotating => "two co-rotating vortices",
+            Preset::Merger => "co-rotating vortices merging",
+            Preset::Dipole => "counter-rotating pair (dipole)",
+            Preset::Kirchhoff => "Kirchhoff ellipse a/b = 2",
+            Preset::KirchhoffUnstable => "Kirchhoff ellipse a/b = 4 (unstable)",
+            Preset::Sheet => "Krasny's periodic vortex sheet",
+            Preset::Sandbox => "sandbox",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    pub fn names() -> String {
+        Preset::ALL.map(Preset::name).join(", ")
+    }
+
+    /// The preset's own numbers.
+    pub fn defaults(self) -> FlowParams {
+        let base = FlowParams {
+            circulation: 1.0,
+            core: 0.1,
+            separation: 1.0,
+            aspect: 2.0,
+            omega: 1.0,
+            perturbation: 0.0,
+            spacing: 0.025,
+            overlap: 1.5,
+            extent: 4.0,
+            delta: 0.25,
+            points: 400,
+            box_side: 0.0,
+        };
+        match self {
+            Preset::LambOseen => FlowParams {
+                core: 1.0,
+                spacing: 0.1,
+                extent: 5.0,
+                ..base
+            },
+            Preset::Merger => FlowParams {
+                core: 0.15,
+                spacing: 0.03,
+                ..base
+            },
+            Preset::Kirchhoff => FlowParams {
+                spacing: 0.04,
+                ..base
+            },
+            Preset::KirchhoffUnstable => FlowParams {
+                aspect: 4.0,
+                perturbation: 0.02,
+                spacing: 0.03,
+                ..base
+            },
+            Preset::Sandbox => FlowParams {
+                core: 0.15,
+                spacing: 0.03,
+                ..base
+            },
+            _ => base,
+        }
+    }
+
+    /// The flow with these numbers, or a message naming the bad one.
+    pub fn build(self, f: &FlowParams) -> Result<Flow, String> {
+        check(f, self)?;
+        let f = &fit_spacing(self, f);
+        let eps = f.overlap * f.spacing;
+        let (particles, domain, known) = match self {
+            Preset::LambOseen => (
+                gaussians(f, &[([0.0, 0.0], f.circulation)])?,
+                Domain::Free,
+                Known::LambOseen {
+                    circulation: f.circulation,
+                    a0: f.core,
+                },
+            ),
+            Preset::CoRotating | Preset::Merger => {
+                let d = 0.5 * f.separation;
+                let v = [([-d, 0.0], f.circulation), ([d, 0.0], f.circulation)];
+                let known = Known::CoRotating {
+                    circulation: f.circulation,
+                    separation: f.separation,
+                    core: f.core,
+                };
+                (gaussians(f, &v)?, Domain::Free, known)
+            }
+            Preset::Dipole => {
+                let d = 0.5 * f.separation;
+                let v = [([-d, 0.0], f.circulation), ([d, 0.0], -f.circulation)];
+                let known = Known::Dipole {
+                    circulation: f.circulation,
+                    separation: f.separation,
+                };
+                (gaussians(f, &v)?, Domain::Free, known)
+            }
+            Preset::Kirchhoff | Preset::KirchhoffUnstable => ellipse(f)?,
+            Preset::Sheet => return Ok(sheet(f)),
+            Preset::Sandbox => sandbox(f)?,
+        };
+        Ok(Flow {
+            preset: self,
+            config: self.config(f, eps, domain),
+            particles,
+            domain,
+            known,
+            sheet_parameter: None,
+        })
+    }
+
+    /// Settings that suit the preset.
+    fn config(self, f: &FlowParams, eps: f64, domain: Domain) -> Config {
+        let remesh = Remeshing {
+            every: 10,
+            kernel: Kernel::M4Prime,
+            threshold: 1e-8,
+        };
+        let base = Config {
+            kernel: Smoothing::Gaussian { core: eps },
+            solver: SolverKind::Direct,
+            scheme: Scheme::Rk4,
+            dt: 0.05,
+            diffusion: Diffusion::None,
+            nu: 0.0,
+            pse_core: 0.0,
+            remesh: None,
+            seed: 1,
+        };
+        match self {
+            Preset::LambOseen => Config {
+                solver: SolverKind::Treecode {
+                    theta: 0.5,
+                    order: 4,
+                },
+                scheme: Scheme::Rk2,
+                dt: 0.5,
+                diffusion: Diffusion::Pse,
+                nu: 0.005,
+                ..base
+            },
+            Preset::Merger => Config {
+                solver: SolverKind::Treecode {
+                    theta: 0.5,
+                    order: 4,
+                },
+                scheme: Scheme::Rk2,
+                dt: 0.05,
+                diffusion: Diffusion::Pse,
+                nu: 5e-4,
+                remesh: Some(remesh),
+                ..base
+            },
+            Preset::Kirchhoff | Preset::KirchhoffUnstable => Config {
+                solver: SolverKind::Treecode {
+                    theta: 0.5,
+                    order: 4,
+                },
+                dt: 0.1,
+                ..base
+            },
+            Preset::Sandbox => Config {
+                solver: match domain {
+                    Domain::Periodic { .. } => SolverKind::Vic { mesh_h: f.spacing },
+                    _ => SolverKind::Treecode {
+                        theta: 0.5,
+                        order: 4,
+                    },
+                },
+                scheme: Scheme::Rk2,
+                remesh: Some(remesh),
+                ..base
+            },
+            _ => base,
+        }
+    }
+}
+
+/// Ranges, named as the scene names them.
+fn check(f: &FlowParams, p: Preset) -> Result<(), String> {
+    let positive = [
+        ("circulation", f.circulation.abs()),
+        ("core", f.core),
+        ("separation", f.separation),
+        ("omega", f.omega.abs()),
+        ("h", f.spacing),
+        ("overlap", f.overlap),
+        ("extent", f.extent),
+    ];
+    for (name, v) in positive {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("{name} must be a nonzero finite number (got {v})"));
+        }
+    }
+    if !(f.aspect.is_finite() && (1.0..=20.0).contains(&f.aspect)) {
+        return Err(format!("aspect must be in [1, 20] (got {})", f.aspect));
+    }
+    if !(f.perturbation.is_finite() && (0.0..=0.3).contains(&f.perturbation)) {
+        return Err(format!(
+            "perturbation must be in [0, 0.3] (got {})",
+            f.perturbation
+        ));
+    }
+    if !(f.delta.is_finite() && (0.0..=1.0).contains(&f.delta)) {
+        return Err(format!("delta must be in [0, 1] (got {})", f.delta));
+    }
+    if p == Preset::Sheet && !(8..=20_000).contains(&f.points) {
+        return Err(format!("points must be in 8..=20000 (got {})", f.points));
+    }
+    if !(f.box_side.is_finite() && f.box_side >= 0.0) {
+        return Err(format!(
+            "box must be 0 (the plane) or a positive side (got {})",
+            f.box_side
+        ));
+    }
+    Ok(())
+}
+
+/// The sandbox's periodic box takes a whole number of spacings: h is
+/// rounded to side / round(side / h) (the lattice, the VIC mesh and the
+/// remeshing all need it).
+fn fit_spacing(p: Preset, f: &FlowParams) -> FlowParams {
+    if p != Preset::Sandbox || f.box_side == 0.0 {
+        return *f;
+    }
+    let n = (f.box_side / f.spacing).round().max(8.0);
+    FlowParams {
+        spacing: f.box_side / n,
+        ..*f
+    }
+}
+
+/// Gaussian vortices omega = Gamma / (pi a^2) e^(-r^2/a^2) at the centres,
+/// sampled on the lattice out to `extent` cores of each.
+fn gaussians(f: &FlowParams, vortices: &[([f64; 2], f64)]) -> Result<Particles, String> {
+    let (a, r) = (f.core, f.extent * f.core);
+    let lo = vortices.iter().fold([f64::INFINITY; 2], |m, (c, _)| {
+        [m[0].min(c[0] - r), m[1].min(c[1] - r)]
+    });
+    let hi = vortices.iter().fold([f64::NEG_INFINITY; 2], |m, (c, _)| {
+        [m[0].max(c[0] + r), m[1].max(c[1] + r)]
+    });
+    Particles::sample(f.spacing, lo, hi, |x| {
+        vortices
+            .iter()
+            .map(|(c, g)| {
+                let r2 = (x[0] - c[0]).powi(2) + (x[1] - c[1]).powi(2);
+                if r2 <= r * r {
+                    g / (PI * a * a) * libm::exp(-r2 / (a * a))
+                } else {
+                    0.0
+                }
+            })
+            .sum()
+    })
+}
+
+/// Kirchhoff's ellipse of area pi: a = sqrt(aspect), b = 1 / a, each
+/// lattice cell carrying omega times the fraction of it inside (16 x 16
+/// samples), the edge r = 1 + perturbation cos 3 theta in the ellipse's
+/// own coordinates.
+fn ellipse(f: &FlowParams) -> Result<(Particles, Domain, Known), String> {
+    let a = libm::sqrt(f.aspect);
+    let b = 1.0 / a;
+    let eps = f.perturbation;
+    let inside = |q: [f64; 2]| {
+        let (u, v) = (q[0] / a, q[1] / b);
+        let edge = 1.0 + eps * libm::cos(3.0 * libm::atan2(v, u));
+        u * u + v * v <= edge * edge
+    };
+    let reach = (1.0 + eps) * a + f.spacing;
+    let h = f.spacing;
+    let p = Particles::sample(h, [-reach; 2], [reach; 2], |q| {
+        f.omega * cell_fraction(q, h, 16, inside)
+    })?;
+    Ok((
+        p,
+        Domain::Free,
+        Known::Kirchhoff {
+            omega: f.omega,
+            a,
+            b,
+        },
+    ))
+}
+
+/// Krasny's sheet: x = G + 0.01 sin 2 pi G, y = -0.01 sin 2 pi G, Gamma = 1/N.
+fn sheet(f: &FlowParams) -> Flow {
+    let n = f.points;
+    let g: Vec<f64> = (0..n).map(|j| j as f64 / n as f64).collect();
+    let mut p = Particles::empty(None);
+    for &gj in &g {
+        let s = libm::sin(2.0 * PI * gj);
+        p.push([gj + 0.01 * s, -0.01 * s], 1.0 / n as f64);
+    }
+    let kernel = if f.delta > 0.0 {
+        Smoothing::RosenheadMoore { core: f.delta }
+    } else {
+        Smoothing::Point
+    };
+    Flow {
+        preset: Preset::Sheet,
+        particles: p,
+        domain: Domain::Strip,
+        known: Known::Sheet { delta: f.delta },
+        config: Config {
+            kernel,
+            solver: SolverKind::Direct,
+            scheme: Scheme::Rk4,
+            dt: 0.01,
+            diffusion: Diffusion::None,
+            nu: 0.0,
+            pse_core: 0.0,
+            remesh: None,
+            seed: 1,
+        },
+        sheet_parameter: Some(g),
+    }
+}
+
+/// One blob at the origin in the plane; a +/- pair in a periodic box (whose
+/// total circulation must vanish).
+fn sandbox(f: &FlowParams) -> Result<(Particles, Domain, Known), String> {
+    if f.box_side > 0.0 {
+        let s = f.box_side;
+        let v = [
+            ([0.35 * s, 0.5 * s], f.circulation),
+            ([0.65 * s, 0.5 * s], -f.circulation),
+        ];
+        let p = gaussians(f, &v)?;
+        let domain = Domain::Periodic { side: s };
+        let x = p.x.iter().map(|&q| domain.wrap(q)).collect();
+        Ok((Particles { x, ..p }, domain, Known::None))
+    } else {
+        Ok((
+            gaussians(f, &[([0.0, 0.0], f.circulation)])?,
+            Domain::Free,
+            Known::None,
+        ))
+    }
+}
