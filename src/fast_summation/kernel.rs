@@ -99,6 +99,10 @@ impl Kernel for Smoothing {
                 if x < 1e-8 {
                     // (1 - e^{-x}) / r^2 = (1 - x/2) / eps^2 to O(x^2)
                     (1.0 - 0.5 * x) / (core * core)
+                } else if x >= GAUSSIAN_POINT_BEYOND {
+                    // libm's expm1(-x) is exactly -1 for x >= 56 ln 2: the
+                    // same bits without the call (most pairs of a wide set).
+                    1.0 / r2
                 } else {
                     -libm::expm1(-x) / r2
                 }
@@ -155,6 +159,10 @@ impl Kernel for Smoothing {
     }
 }
 
+/// r^2 / eps^2 beyond which the Gaussian's field factor is 1 / r^2 to the
+/// last bit (libm's expm1 returns -1 for arguments below -56 ln 2 = -38.8).
+pub const GAUSSIAN_POINT_BEYOND: f64 = 39.0;
+
 /// Euler-Mascheroni constant.
 const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
 
@@ -205,3 +213,21 @@ pub fn perpendicular(g: [f64; 2]) -> [f64; 2] {
 pub const FIELD_SCALE: f64 = -1.0 / (2.0 * PI);
 /// -1 / (4 pi), the potential's prefactor.
 pub const POTENTIAL_SCALE: f64 = -1.0 / (4.0 * PI);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_far_branch_gives_the_same_bits_as_expm1() {
+        let core = 0.37;
+        let mut x = GAUSSIAN_POINT_BEYOND;
+        while x < 1e6 {
+            let r2 = x * core * core;
+            let want = -libm::expm1(-(r2 / (core * core))) / r2;
+            let got = Smoothing::Gaussian { core }.field_factor(r2);
+            assert_eq!(got.to_bits(), want.to_bits(), "x = {x}");
+            x *= 1.0 + 1e-3;
+        }
+    }
+}

@@ -105,7 +105,7 @@ impl Known {
     /// Moore's singularity time, for the point-vortex sheet.
     pub fn singularity_time(&self) -> Option<f64> {
         match *self {
-            Known::Sheet { delta } if delta == 0.0 => Some(SINGULARITY_TIME),
+            Known::Sheet { delta: 0.0 } => Some(SINGULARITY_TIME),
             _ => None,
         }
     }

@@ -78,6 +78,23 @@ impl Rotation {
             .find(|s| s.2 < fraction * b0)
             .map(|s| s.0)
     }
+
+    /// The onset of merger: once the separation has fallen below
+    /// `fraction` of its start (a merger, not an elliptic wobble), the last
+    /// time before that at which it was still at its start b0, interpolated
+    /// between samples (the end of the diffusive stage, where b(t) leaves
+    /// b0 for good; Meunier et al., Phys. Fluids 14, 2002).
+    pub fn merger_onset(&self, fraction: f64) -> Option<f64> {
+        let b0 = self.initial_separation()?;
+        let end = self.samples.iter().position(|s| s.2 < fraction * b0)?;
+        let s = &self.samples[..=end];
+        let k = s.iter().rposition(|q| q.2 >= b0)?;
+        let (a, b) = (s[k], s[(k + 1).min(end)]);
+        if b.2 >= a.2 {
+            return Some(a.0);
+        }
+        Some(a.0 + (b.0 - a.0) * (a.2 - b0) / (a.2 - b.2))
+    }
 }
 
 /// Samples of the positive vorticity's centroid against time.

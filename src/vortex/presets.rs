@@ -223,10 +223,7 @@ impl Preset {
         };
         match self {
             Preset::LambOseen => Config {
-                solver: SolverKind::Treecode {
-                    theta: 0.5,
-                    order: 4,
-                },
+                solver: SolverKind::Vic { mesh_h: f.spacing },
                 scheme: Scheme::Rk2,
                 dt: 0.5,
                 diffusion: Diffusion::Pse,
@@ -234,10 +231,7 @@ impl Preset {
                 ..base
             },
             Preset::Merger => Config {
-                solver: SolverKind::Treecode {
-                    theta: 0.5,
-                    order: 4,
-                },
+                solver: SolverKind::Vic { mesh_h: f.spacing },
                 scheme: Scheme::Rk2,
                 dt: 0.05,
                 diffusion: Diffusion::Pse,

@@ -50,6 +50,8 @@ impl Remeshing {
 pub struct MomentChange {
     pub kernel: Kernel,
     pub before: Moments,
+    /// Every node's strength, before population control.
+    pub mesh: Moments,
     pub after: Moments,
     pub particles_before: usize,
     pub particles_after: usize,
@@ -58,19 +60,29 @@ pub struct MomentChange {
 }
 
 impl MomentChange {
-    /// |after - before| for moments 0-3, each relative to sum |Gamma| times
-    /// the particles' extent to that power (so 1e-16 means round-off).
-    pub fn relative_changes(&self, extent: f64) -> [f64; 4] {
-        let (a, b) = (&self.after, &self.before);
-        let s = b.absolute.max(f64::MIN_POSITIVE);
-        let l = extent.max(f64::MIN_POSITIVE);
-        [
-            (a.circulation - b.circulation).abs() / s,
-            libm::hypot(a.first[0] - b.first[0], a.first[1] - b.first[1]) / (s * l),
-            (a.second - b.second).abs() / (s * l * l),
-            libm::hypot(a.third[0] - b.third[0], a.third[1] - b.third[1]) / (s * l * l * l),
-        ]
+    /// What the interpolation changed: moments 0-3 of the mesh against
+    /// the particles, each relative to sum |Gamma| times `extent` to that
+    /// power (so ~1e-16 means round-off).
+    pub fn kernel_changes(&self, extent: f64) -> [f64; 4] {
+        changes(&self.mesh, &self.before, extent)
     }
+
+    /// What population control changed (the dropped nodes).
+    pub fn dropped_changes(&self, extent: f64) -> [f64; 4] {
+        changes(&self.after, &self.mesh, extent)
+    }
+}
+
+/// |a - b| for moments 0-3, relative to sum |Gamma| extent^k.
+fn changes(a: &Moments, b: &Moments, extent: f64) -> [f64; 4] {
+    let s = b.absolute.max(f64::MIN_POSITIVE);
+    let l = extent.max(f64::MIN_POSITIVE);
+    [
+        (a.circulation - b.circulation).abs() / s,
+        libm::hypot(a.first[0] - b.first[0], a.first[1] - b.first[1]) / (s * l),
+        (a.second - b.second).abs() / (s * l * l),
+        libm::hypot(a.third[0] - b.third[0], a.third[1] - b.third[1]) / (s * l * l * l),
+    ]
 }
 
 /// The mesh axis over [lo, hi] for `kernel` (its support plus a node each
@@ -144,20 +156,26 @@ pub fn remesh(p: &mut Particles, domain: Domain, r: &Remeshing) -> Result<Moment
     p.x.clear();
     p.gamma.clear();
     let mut dropped = 0.0;
+    let mut kept = Vec::with_capacity(p.len());
+    let mut all = Particles::empty(Some(h));
     for (k, &g) in mesh.iter().enumerate() {
         if g == 0.0 {
             continue;
         }
+        let (i, j) = ((k % gx.n) as f64, (k / gx.n) as f64);
+        all.push([(i0 + i) * h, (j0 + j) * h], g);
         if g.abs() <= cut {
             dropped += g;
-            continue;
+        } else {
+            kept.push(all.len() - 1);
         }
-        let (i, j) = ((k % gx.n) as f64, (k / gx.n) as f64);
-        p.push([(i0 + i) * h, (j0 + j) * h], g);
     }
+    p.x.extend(kept.iter().map(|&k| all.x[k]));
+    p.gamma.extend(kept.iter().map(|&k| all.gamma[k]));
     Ok(MomentChange {
         kernel: r.kernel,
         before,
+        mesh: Moments::of(&all.x, &all.gamma),
         after: Moments::of(&p.x, &p.gamma),
         particles_before,
         particles_after: p.len(),
@@ -185,7 +203,7 @@ mod tests {
         for kernel in Kernel::ALL {
             let mut p = base.clone();
             let c = remesh(&mut p, Domain::Free, &r(kernel)).expect("remeshes");
-            let d = c.relative_changes(1.0);
+            let d = c.kernel_changes(1.0);
             for (m, &change) in d.iter().enumerate() {
                 let kept = (m as u32) < kernel.moments();
                 assert_eq!(

@@ -158,7 +158,7 @@ impl Simulation {
             Readout {
                 name: "peak_vorticity",
                 label: "peak vorticity",
-                measured: peak_vorticity(&self.particles).ok_or_else(|| "no lattice".into()),
+                measured: self.peak_reading(),
                 known: Some(peak),
                 note: "Gamma / (pi (a0^2 + 4 nu t))".into(),
             },
@@ -170,6 +170,21 @@ impl Simulation {
                 note: "(sum Gamma |x|^2 (t) - (0)) / (4 Gamma t)".into(),
             },
         ]
+    }
+
+    /// The largest vorticity as the diffusion method carries it (the
+    /// particles' own values, or the field they make: random walkers keep
+    /// their strengths, spread blobs their cores).
+    fn peak_reading(&self) -> Result<f64, String> {
+        let values = match self.config.diffusion {
+            Diffusion::None | Diffusion::Pse => self.particle_values(),
+            Diffusion::CoreSpreading | Diffusion::RandomWalk => {
+                self.vorticity_at(&self.particles.x)
+            }
+        };
+        values
+            .map(|v| v.iter().fold(0.0f64, |m, w| m.max(w.abs())))
+            .ok_or_else(|| "no vorticity field".into())
     }
 
     fn pair_readouts(&self) -> Vec<Readout> {
@@ -185,7 +200,7 @@ impl Simulation {
             _ => libm::sqrt(core * core + 4.0 * self.config.nu * self.time()),
         };
         let b = self.rotation.separation().unwrap_or(separation);
-        let onset = self.rotation.separation_below(MERGER_ONSET);
+        let onset = self.rotation.merger_onset(MERGER_ONSET);
         let merger = match onset {
             Some(t) => {
                 let a = match self.config.diffusion {
@@ -217,7 +232,7 @@ impl Simulation {
                 measured: merger,
                 known: Some(0.5 * (MERGER_RATIO.0 + MERGER_RATIO.1)),
                 note: format!(
-                    "published {}-{} (Meunier et al. 2002, Le Dizes & Verga 2002); onset: b below {MERGER_ONSET} b0",
+                    "published {}-{} (Meunier et al. 2002, Le Dizes & Verga 2002); onset: the last time b = b0 before b < {MERGER_ONSET} b0",
                     MERGER_RATIO.0, MERGER_RATIO.1
                 ),
             },
@@ -225,7 +240,7 @@ impl Simulation {
     }
 }
 
-/// The separation's fraction of its start that marks the onset of merger.
+/// The separation's fraction of its start that marks a merger.
 pub const MERGER_ONSET: f64 = 0.9;
 
 fn rate_readout(sim: &Simulation) -> Readout {

@@ -284,6 +284,11 @@ impl Simulation {
         Ok(())
     }
 
+    /// The velocity solver in use.
+    pub fn solver_kind(&self) -> solver::SolverKind {
+        self.solver.kind()
+    }
+
     /// The generator's state (two runs with one seed share it step by step).
     pub fn seed_state(&self) -> u64 {
         self.viscous.seed_state()

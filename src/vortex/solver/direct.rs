@@ -8,7 +8,7 @@
 
 use super::{check, Cost, SolverKind, Sources, VelocitySolver};
 use crate::fast_summation::kernel::{perpendicular, FIELD_SCALE};
-use crate::fast_summation::{direct_sum, Counters, Kernel};
+use crate::fast_summation::{direct_sum, Counters, Kernel, Smoothing};
 use crate::vortex::particles::Point;
 
 /// The direct solver (no state).
@@ -48,8 +48,28 @@ impl VelocitySolver for Direct {
 }
 
 /// u_i = sum_{j != i} Gamma_j K_eps(x_i - x_j), each pair evaluated once;
-/// returns the number of pairs.
-pub fn self_velocity<K: Kernel>(x: &[Point], gamma: &[f64], kernel: &K, u: &mut [Point]) -> u64 {
+/// returns the number of pairs. The kernel's variant is fixed per loop
+/// (each arm builds its own `Smoothing` value, so the inlined match folds
+/// away) instead of being tested at every pair.
+pub fn self_velocity(x: &[Point], gamma: &[f64], kernel: &Smoothing, u: &mut [Point]) -> u64 {
+    match *kernel {
+        Smoothing::Point => pair_loop(x, gamma, |r2| Smoothing::Point.field_factor(r2), u),
+        Smoothing::Gaussian { core } => {
+            let k = Smoothing::Gaussian { core };
+            pair_loop(x, gamma, move |r2| k.field_factor(r2), u)
+        }
+        Smoothing::RosenheadMoore { core } => {
+            let k = Smoothing::RosenheadMoore { core };
+            pair_loop(x, gamma, move |r2| k.field_factor(r2), u)
+        }
+        Smoothing::HighOrderAlgebraic { core } => {
+            let k = Smoothing::HighOrderAlgebraic { core };
+            pair_loop(x, gamma, move |r2| k.field_factor(r2), u)
+        }
+    }
+}
+
+fn pair_loop(x: &[Point], gamma: &[f64], factor: impl Fn(f64) -> f64, u: &mut [Point]) -> u64 {
     let n = x.len();
     // The field g = grad phi, turned into the velocity at the end.
     let mut g = vec![[0.0f64; 2]; n];
@@ -59,7 +79,7 @@ pub fn self_velocity<K: Kernel>(x: &[Point], gamma: &[f64], kernel: &K, u: &mut 
         let (rest_x, rest_g) = (&x[i + 1..], &gamma[i + 1..]);
         for ((xj, &gj), gjv) in rest_x.iter().zip(rest_g).zip(g[i + 1..].iter_mut()) {
             let (dx, dy) = (xi[0] - xj[0], xi[1] - xj[1]);
-            let k = kernel.field_factor(dx * dx + dy * dy);
+            let k = factor(dx * dx + dy * dy);
             ax += gj * k * dx;
             ay += gj * k * dy;
             gjv[0] -= gi * k * dx;
@@ -77,7 +97,6 @@ pub fn self_velocity<K: Kernel>(x: &[Point], gamma: &[f64], kernel: &K, u: &mut 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fast_summation::Smoothing;
     use crate::md::rng::SplitMix64;
 
     #[test]

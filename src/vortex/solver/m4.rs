@@ -39,6 +39,9 @@ pub fn nodes(base: i64, n: usize, periodic: bool) -> Option<[usize; 4]> {
     Some([0, 1, 2, 3].map(|k| (base + k).rem_euclid(m) as usize))
 }
 
+/// The four nodes and weights along x, then along y.
+type Stencil = ([usize; 4], [f64; 4], [usize; 4], [f64; 4]);
+
 /// A square mesh of n x n nodes origin + (i h, j h), stored with row
 /// stride `stride` and first node at `offset` (so a `poisson::Field` with
 /// its ghost ring can be written in place).
@@ -55,7 +58,7 @@ pub struct Layout {
 impl Layout {
     /// The nodes and weights of point p along both axes.
     #[inline]
-    fn stencil(&self, p: [f64; 2]) -> Option<([usize; 4], [f64; 4], [usize; 4], [f64; 4])> {
+    fn stencil(&self, p: [f64; 2]) -> Option<Stencil> {
         let inv = 1.0 / self.h;
         let (bx, wx) = weights((p[0] - self.origin[0]) * inv);
         let (by, wy) = weights((p[1] - self.origin[1]) * inv);

@@ -34,7 +34,7 @@ pub const MAX_PERIODIC_NODES: usize = 2048;
 const MARGIN: usize = 4;
 
 enum Poisson {
-    Free(Option<FreeSpace>),
+    Free(Option<Box<FreeSpace>>),
     Periodic(Box<PeriodicFft>),
 }
 
@@ -113,7 +113,7 @@ impl Vic {
                 ];
                 let mesh = Mesh::free_space(n, h, origin);
                 if keep.is_none() {
-                    *cache = Some(FreeSpace::new(mesh, FftBackend::Scalar)?);
+                    *cache = Some(Box::new(FreeSpace::new(mesh, FftBackend::Scalar)?));
                 }
                 Ok(mesh)
             }
