@@ -8,6 +8,7 @@ mod integrators;
 mod lyapunov;
 mod md;
 mod poisson;
+mod vortex;
 
 pub use diffusion::diffusion;
 pub use fast_summation::fast_summation;
@@ -15,6 +16,7 @@ pub use integrators::integrators;
 pub use lyapunov::lyapunov;
 pub use md::md;
 pub use poisson::poisson;
+pub use vortex::vortex;
 
 use serde_json::{json, Value};
 
@@ -96,15 +98,17 @@ pub fn by_name(name: &str, clock: &dyn Fn() -> f64) -> Option<Table> {
         "poisson" => Some(poisson(clock)),
         "fast_summation" => Some(fast_summation(clock)),
         "diffusion" => Some(diffusion(clock)),
+        "vortex" => Some(vortex(clock)),
         _ => None,
     }
 }
 
-pub const NAMES: [&str; 6] = [
+pub const NAMES: [&str; 7] = [
     "integrators",
     "md",
     "lyapunov",
     "diffusion",
     "poisson",
     "fast_summation",
+    "vortex",
 ];

@@ -129,6 +129,23 @@ pub fn m4_prime(u: f64) -> f64 {
     }
 }
 
+/// M4' at the four nodes around a point at fractional offset f in [0, 1)
+/// past node 0: the weights of nodes -1, 0, 1, 2, i.e. m4_prime at 1 + f,
+/// f, 1 - f, 2 - f, without its branches (the outer piece 0.5 (2 - a)^2
+/// (1 - a) is -f (1 - f)^2 / 2 at a = 1 + f and -f^2 (1 - f) / 2 at a = 2 - f).
+/// For loops over every particle at every step (vortex-in-cell). Equal to
+/// m4_prime to rounding (m4_prime rounds 1 + f and 2 - f first).
+#[inline]
+pub fn m4_prime_stencil(f: f64) -> [f64; 4] {
+    let g = 1.0 - f;
+    [
+        -0.5 * f * g * g,
+        1.0 - f * f * (2.5 - 1.5 * f),
+        1.0 - g * g * (2.5 - 1.5 * g),
+        -0.5 * f * f * g,
+    ]
+}
+
 /// M6' (REFERENCE.md).
 pub fn m6_prime(u: f64) -> f64 {
     let a = u.abs();
@@ -153,4 +170,27 @@ pub fn moment_sum(kernel: Kernel, x: f64, k: i32) -> f64 {
             u.powi(k) * kernel.weight(u)
         })
         .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn m4_prime_stencil_is_m4_prime_at_the_four_nodes() {
+        for k in 0..=1000 {
+            let f = k as f64 / 1000.0 * (1.0 - 1e-12);
+            let w = m4_prime_stencil(f);
+            let want = [
+                m4_prime(1.0 + f),
+                m4_prime(f),
+                m4_prime(1.0 - f),
+                m4_prime(2.0 - f),
+            ];
+            for (a, b) in w.iter().zip(want) {
+                assert!((a - b).abs() < 2e-15, "f {f}: {a} against {b}");
+            }
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        }
+    }
 }

@@ -87,10 +87,17 @@ impl RealFft2 {
 
     /// Unnormalised forward transform of `data` (nx * ny values).
     pub fn forward(&mut self, data: &[f64], spectrum: &mut Vec<Complex<f64>>) {
+        self.forward_rows(data, spectrum, self.ny);
+    }
+
+    /// `forward` for data whose rows from `rows` on are zero: their row
+    /// transforms are zero and are skipped (the same bits, fewer FFTs; the
+    /// free-space solve's padded half).
+    pub fn forward_rows(&mut self, data: &[f64], spectrum: &mut Vec<Complex<f64>>, rows: usize) {
         let (nx, ny, half) = (self.nx, self.ny, self.half());
         spectrum.clear();
         spectrum.resize(half * ny, Complex::default());
-        for y in (0..ny).step_by(2) {
+        for y in (0..ny.min(rows)).step_by(2) {
             let second = y + 1 < ny;
             for x in 0..nx {
                 let b = if second { data[(y + 1) * nx + x] } else { 0.0 };
@@ -114,10 +121,16 @@ impl RealFft2 {
     /// Inverse of `forward`, normalised (so inverse(forward(a)) = a);
     /// consumes the spectrum.
     pub fn inverse(&mut self, spectrum: &mut [Complex<f64>], data: &mut [f64]) {
+        self.inverse_rows(spectrum, data, self.ny);
+    }
+
+    /// `inverse` for the first `rows` rows only (the others of `data` are
+    /// left as they were; the free-space solve reads only its own quarter).
+    pub fn inverse_rows(&mut self, spectrum: &mut [Complex<f64>], data: &mut [f64], rows: usize) {
         let (nx, ny, half) = (self.nx, self.ny, self.half());
         self.cols.inverse.process(spectrum);
         let scale = 1.0 / (nx * ny) as f64;
-        for y in (0..ny).step_by(2) {
+        for y in (0..ny.min(rows)).step_by(2) {
             let second = y + 1 < ny;
             for k in 0..nx {
                 let (kk, flip) = if k < half { (k, false) } else { (nx - k, true) };
@@ -195,6 +208,43 @@ pub fn transpose_square(data: &mut [f64], n: usize) {
     for j in 0..n {
         for i in j + 1..n {
             data.swap(j * n + i, i * n + j);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pruned_row_transforms_give_the_same_bits() {
+        for (n, rows) in [(540usize, 270usize), (66, 33)] {
+            let mut fft = RealFft2::new(n, n, FftBackend::Scalar);
+            let data: Vec<f64> = (0..n * n)
+                .map(|k| {
+                    if k / n < rows {
+                        ((k * 7919) % 1000) as f64 / 999.0 - 0.5
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            let (mut full, mut pruned) = (Vec::new(), Vec::new());
+            fft.forward(&data, &mut full);
+            fft.forward_rows(&data, &mut pruned, rows);
+            assert!(
+                full.iter()
+                    .zip(&pruned)
+                    .all(|(a, b)| a.re.to_bits() == b.re.to_bits()
+                        && a.im.to_bits() == b.im.to_bits())
+            );
+            let (mut a, mut b) = (vec![0.0; n * n], vec![0.0; n * n]);
+            fft.inverse(&mut full, &mut a);
+            fft.inverse_rows(&mut pruned, &mut b, rows);
+            assert!(a[..rows * n]
+                .iter()
+                .zip(&b[..rows * n])
+                .all(|(x, y)| x.to_bits() == y.to_bits()));
         }
     }
 }

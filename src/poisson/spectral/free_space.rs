@@ -81,16 +81,19 @@ impl FreeSpace {
         for j in 0..n {
             self.padded[j * big..j * big + n].copy_from_slice(f.row(j));
         }
-        self.fft.forward(&self.padded, &mut self.spectrum);
+        // Rows n..2n of the padded data are zero, and only rows 0..n of the
+        // result are read: those row transforms are skipped.
+        self.fft.forward_rows(&self.padded, &mut self.spectrum, n);
         for (s, k) in self.spectrum.iter_mut().zip(&self.kernel) {
             *s *= *k;
         }
-        self.fft.inverse(&mut self.spectrum, &mut self.padded);
+        self.fft
+            .inverse_rows(&mut self.spectrum, &mut self.padded, n);
         for j in 0..n {
             let start = u.mesh.idx(0, j);
             u.data[start..start + n].copy_from_slice(&self.padded[j * big..j * big + n]);
         }
-        work.add_fft(big, 2 * (big / 2 + big / 2 + 1));
+        work.add_fft(big, 2 * (n.div_ceil(2) + big / 2 + 1));
         work.add(6, big * big);
     }
 }

@@ -1,27 +1,22 @@
 //! M4' particle-to-mesh and mesh-to-particle transfers for VIC: the
-//! kernel's four weights per axis (`kernels::interpolation::m4_prime`, eq.
-//! 49 with W = M4'), computed once per particle and axis rather than by the
-//! general `remeshing::Grid::weights` iterator, because VIC does it for
-//! every particle at every velocity evaluation. M4' keeps the moments 0-2
-//! (m = 3), so P2M errs by O(h^3) per particle on smooth fields.
+//! kernel's four weights per axis (`kernels::interpolation::
+//! m4_prime_stencil`, eq. 49 with W = M4'), computed once per particle and
+//! axis rather than by the general `remeshing::Grid::weights` iterator,
+//! because VIC does it for every particle at every velocity evaluation.
+//! M4' keeps the moments 0-2 (m = 3), so P2M errs by O(h^3) per particle
+//! on smooth fields.
 
-use crate::kernels::interpolation::m4_prime;
+use crate::kernels::interpolation::m4_prime_stencil;
 
 /// The first node and the four weights of a point at mesh coordinate s
 /// ((x - origin) / h): nodes base..base + 3.
 #[inline]
 pub fn weights(s: f64) -> (i64, [f64; 4]) {
-    let b = s.floor();
-    let f = s - b;
-    (
-        b as i64 - 1,
-        [
-            m4_prime(1.0 + f),
-            m4_prime(f),
-            m4_prime(1.0 - f),
-            m4_prime(2.0 - f),
-        ],
-    )
+    // floor without a libm call (x86_64's baseline has no rounding
+    // instruction): truncate, then step down for negatives.
+    let t = s as i64;
+    let b = if (t as f64) > s { t - 1 } else { t };
+    (b - 1, m4_prime_stencil(s - b as f64))
 }
 
 /// Four consecutive node indices from `base` on an axis of n nodes,
@@ -57,7 +52,9 @@ pub struct Layout {
 
 impl Layout {
     /// The nodes and weights of point p along both axes.
-    #[inline]
+    /// (Inlined into the particle loops: as a call it returns 80 bytes
+    /// through memory.)
+    #[inline(always)]
     fn stencil(&self, p: [f64; 2]) -> Option<Stencil> {
         let inv = 1.0 / self.h;
         let (bx, wx) = weights((p[0] - self.origin[0]) * inv);
@@ -92,13 +89,12 @@ impl Layout {
         Ok(())
     }
 
-    /// out_p = sum W u(node) for two node fields (M2P). Returns the index
-    /// of a point whose stencil leaves an open mesh, if any.
+    /// out_p = sum W u(node) for a node field of vectors (M2P). Returns
+    /// the index of a point whose stencil leaves an open mesh, if any.
     pub fn gather(
         &self,
         x: &[[f64; 2]],
-        ux: &[f64],
-        uy: &[f64],
+        u: &[[f64; 2]],
         out: &mut [[f64; 2]],
     ) -> Result<(), usize> {
         for (k, (p, o)) in x.iter().zip(out.iter_mut()).enumerate() {
@@ -108,8 +104,9 @@ impl Layout {
                 let row = self.offset + j * self.stride;
                 let (mut ru, mut rv) = (0.0, 0.0);
                 for (&i, &a) in ix.iter().zip(&wx) {
-                    ru += a * ux[row + i];
-                    rv += a * uy[row + i];
+                    let v = u[row + i];
+                    ru += a * v[0];
+                    rv += a * v[1];
                 }
                 su += b * ru;
                 sv += b * rv;

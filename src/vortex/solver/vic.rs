@@ -11,7 +11,7 @@
 //! evaluation, aligned with the global lattice (nodes at i h) so remeshed
 //! particles sit on nodes, with a margin of four nodes (M4' reaches two,
 //! the differences one more); its size is rounded up to one whose doubled
-//! length has only the factors 2, 3 and 5 (fast FFTs), and the solver,
+//! length has only the factors 2, 3, 5 and 7 (fast FFTs), and the solver,
 //! whose kernel spectrum depends only on n and h, is kept while the
 //! particles fit.
 //!
@@ -45,8 +45,8 @@ pub struct Vic {
     poisson: Poisson,
     rhs: Option<Field>,
     psi: Option<Field>,
-    ux: Vec<f64>,
-    uy: Vec<f64>,
+    /// (u, v) at the nodes, stored like the fields (ghost ring included).
+    vel: Vec<[f64; 2]>,
     work: Work,
     /// The mesh of the last evaluation (for drawing psi or omega).
     pub layout: Option<Layout>,
@@ -80,8 +80,7 @@ impl Vic {
             poisson,
             rhs: None,
             psi: None,
-            ux: Vec::new(),
-            uy: Vec::new(),
+            vel: Vec::new(),
             work: Work::default(),
             layout: None,
         })
@@ -158,10 +157,8 @@ impl Vic {
             None => return,
         };
         let len = psi.len();
-        self.ux.clear();
-        self.ux.resize(len, 0.0);
-        self.uy.clear();
-        self.uy.resize(len, 0.0);
+        self.vel.clear();
+        self.vel.resize(len, [0.0; 2]);
         let inv2h = 0.5 / layout.h;
         let (lo, hi) = if layout.periodic {
             (0, n)
@@ -171,8 +168,10 @@ impl Vic {
         for j in lo..hi {
             for i in lo..hi {
                 let k = o + j * s + i;
-                self.ux[k] = (psi[k + s] - psi[k - s]) * inv2h;
-                self.uy[k] = -(psi[k + 1] - psi[k - 1]) * inv2h;
+                self.vel[k] = [
+                    (psi[k + s] - psi[k - s]) * inv2h,
+                    -(psi[k + 1] - psi[k - 1]) * inv2h,
+                ];
             }
         }
     }
@@ -202,10 +201,10 @@ impl VelocitySolver for Vic {
         let layout = self.stream_function(&src, mesh)?;
         self.differentiate(&layout);
         layout
-            .gather(src.x, &self.ux, &self.uy, u)
+            .gather(src.x, &self.vel, u)
             .map_err(|k| format!("particle {k} left the VIC mesh"))?;
         layout
-            .gather(targets, &self.ux, &self.uy, u_targets)
+            .gather(targets, &self.vel, u_targets)
             .map_err(|k| format!("tracer {k} left the VIC mesh"))?;
         self.layout = Some(layout);
         let fft_length = if layout.periodic {
@@ -244,10 +243,12 @@ fn joint_bounds(sets: &[&[Point]]) -> Option<(Point, Point)> {
         })
 }
 
-/// The smallest m >= n with 2m a product of 2, 3 and 5.
+/// The smallest m >= n with 2m a product of 2, 3, 5 and 7 (rustfft has
+/// butterflies for each; a prime length falls back to a much slower
+/// algorithm: 530 = 2 x 5 x 53 takes 2.4x as long per point as 540).
 pub fn fast_size(n: usize) -> usize {
     let smooth = |mut k: usize| {
-        for p in [2, 3, 5] {
+        for p in [2, 3, 5, 7] {
             while k > 0 && k.is_multiple_of(p) {
                 k /= p;
             }
