@@ -23,7 +23,19 @@ use crate::vortex::{
 use std::f64::consts::PI;
 
 const BATCH_MS: f64 = 20.0;
-const BATCHES: u32 = 3;
+const BATCHES: u32 = 5;
+/// Each case runs this long untimed first: V8 compiles wasm in tiers, and
+/// a 10-40 ms case timed cold measured up to 4x its warm time in Chromium.
+const WARM_MS: f64 = 150.0;
+
+/// Calls f until `WARM_MS` have passed (at least once).
+fn warm_up(clock: &dyn Fn() -> f64, mut f: impl FnMut()) {
+    let start = clock();
+    f();
+    while clock() - start < WARM_MS {
+        f();
+    }
+}
 const DIRECT_TARGETS: usize = 2000;
 /// Up to this N the direct sum is timed whole.
 const DIRECT_FULL: usize = 10_000;
@@ -103,6 +115,9 @@ fn time_velocity(clock: &dyn Fn() -> f64, flow: &Flow) -> (f64, Result<solver::C
     };
     // The first evaluation builds the free-space kernel's spectrum: not timed.
     let mut out = s.velocity(src, &[], &mut u, &mut []);
+    warm_up(clock, || {
+        let _ = s.velocity(src, &[], &mut u, &mut []);
+    });
     let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
         out = s.velocity(src, &[], &mut u, &mut []);
     });
@@ -120,6 +135,9 @@ fn time_step(clock: &dyn Fn() -> f64, flow: &Flow, scheme: Scheme) -> (f64, Opti
         Err(e) => return (0.0, Some(e)),
     };
     let mut failed = sim.step().err();
+    warm_up(clock, || {
+        let _ = sim.step();
+    });
     let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
         if let Err(e) = sim.step() {
             failed = Some(e);
@@ -194,6 +212,9 @@ fn direct_rows(clock: &dyn Fn() -> f64, rows: &mut Vec<Vec<String>>, total: &mut
         let Ok(mut sim) = Simulation::new(flow.clone(), config) else {
             continue;
         };
+        warm_up(clock, || {
+            let _ = sim.step();
+        });
         let ms = time_per_run(clock, BATCH_MS, BATCHES, || {
             let _ = sim.step();
         });

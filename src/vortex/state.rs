@@ -50,6 +50,9 @@ pub struct Simulation {
     viscous: Viscous,
     monitor: Option<Monitor>,
     buffer: Vec<Point>,
+    /// The diagonal of the initial particles' box (at least 1e-12): a
+    /// particle moving farther than that in one step has blown up.
+    extent: f64,
 }
 
 impl Simulation {
@@ -70,6 +73,11 @@ impl Simulation {
             Some(g) => Some(Monitor::new(g.clone(), DEFAULT_TOLERANCE)?),
             None => None,
         };
+        let extent = flow
+            .particles
+            .bounds()
+            .map_or(1.0, |(lo, hi)| libm::hypot(hi[0] - lo[0], hi[1] - lo[1]))
+            .max(1e-12);
         let mut sim = Simulation {
             preset: flow.preset,
             known: flow.known,
@@ -92,6 +100,7 @@ impl Simulation {
             last_remesh: None,
             monitor,
             buffer: Vec::new(),
+            extent,
         };
         sim.record();
         Ok(sim)
@@ -171,11 +180,22 @@ impl Simulation {
         let result = self.integrator.step(&mut pos, dt, &mut velocity);
         cost.evaluations = *result.as_ref().unwrap_or(&0);
         cost.velocity = spent;
+        let jump = pos[..n].iter().zip(&self.particles.x).position(|(a, b)| {
+            let d = libm::hypot(a[0] - b[0], a[1] - b[1]);
+            d.is_nan() || d > self.extent
+        });
         if result.is_ok() {
             self.particles.x.copy_from_slice(&pos[..n]);
             self.tracers.copy_from_slice(&pos[n..]);
         }
         self.buffer = pos;
+        if let (Ok(_), Some(k)) = (&result, jump) {
+            return Err(format!(
+                "the run blew up at t = {:.4}: particle {k} moved farther in one step than the flow is wide ({:.3}); reduce dt or use a more stable scheme",
+                self.time() + dt,
+                self.extent
+            ));
+        }
         result
             .map(|_| ())
             .map_err(|e| format!("{e} at t = {:.4}", self.time()))
@@ -249,6 +269,9 @@ impl Simulation {
         self.particles.x[before..]
             .iter_mut()
             .for_each(|q| *q = d.wrap(*q));
+        if let Some((lo, hi)) = self.particles.bounds() {
+            self.extent = self.extent.max(libm::hypot(hi[0] - lo[0], hi[1] - lo[1]));
+        }
         self.integrator.restart();
         Ok(added)
     }

@@ -121,6 +121,25 @@ fn bad_input_is_an_error_that_names_it() {
 }
 
 #[test]
+fn a_run_that_blows_up_stops_with_its_reason() {
+    // Explicit Euler at dt = 5 on a pair whose cores turn in 0.4.
+    let mut sim = build(
+        Preset::CoRotating,
+        |_| {},
+        |c| {
+            c.scheme = particle_lab::vortex::Scheme::Euler;
+            c.dt = 5.0;
+        },
+    )
+    .expect("builds");
+    let e = (0..20)
+        .find_map(|_| sim.step().err())
+        .expect("Euler at dt = 5 blows up");
+    println!("{e}");
+    assert!(e.contains("blew up") && e.contains("reduce dt"), "{e}");
+}
+
+#[test]
 fn the_sandbox_takes_blobs_and_drags() {
     let mut sim = build(Preset::Sandbox, |_| {}, |_| {}).expect("builds");
     let n0 = sim.particles.len();
