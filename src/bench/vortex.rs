@@ -14,8 +14,8 @@
 //!   N^2 / 2 evaluations. Errors are measured on those 2,000 targets.
 
 use super::{time_per_run, Table};
+use crate::fast_summation::direct::relative_error;
 use crate::fast_summation::{direct_sum, Kernel, Smoothing};
-use crate::vortex::compare::relative_error;
 use crate::vortex::solver::{self, Sources};
 use crate::vortex::{
     Config, Domain, Flow, Known, Particles, Preset, Scheme, Simulation, SolverKind,

@@ -57,16 +57,21 @@ impl Evaluation {
 
     /// ||g - reference||_2 / ||reference||_2 over the targets.
     pub fn relative_error(&self, reference: &Evaluation) -> f64 {
-        let (mut num, mut den) = (0.0, 0.0);
-        for (a, b) in self.field.iter().zip(&reference.field) {
-            num += (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2);
-            den += b[0] * b[0] + b[1] * b[1];
-        }
-        if den > 0.0 {
-            libm::sqrt(num / den)
-        } else {
-            libm::sqrt(num)
-        }
+        relative_error(&self.field, &reference.field)
+    }
+}
+
+/// ||a - b||_2 / ||b||_2 over paired vectors (the absolute norm if b is 0).
+pub fn relative_error(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for (p, q) in a.iter().zip(b) {
+        num += (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        den += q[0] * q[0] + q[1] * q[1];
+    }
+    if den > 0.0 {
+        libm::sqrt(num / den)
+    } else {
+        libm::sqrt(num)
     }
 }
 

@@ -12,6 +12,7 @@ use super::particles::{Domain, Point};
 use super::solver::{self, SolverKind, Sources};
 use super::state::Simulation;
 use crate::bench::time_per_run;
+use crate::fast_summation::direct::relative_error;
 use crate::fast_summation::{direct_sum, Smoothing};
 
 /// Targets the direct sum is evaluated on at most.
@@ -196,20 +197,6 @@ impl Comparison {
                 let (a, b) = (libm::log(w[0].0), libm::log(w[1].0));
                 libm::exp(a + (b - a) * w[0].1 / (w[0].1 - w[1].1))
             })
-    }
-}
-
-/// ||a - b|| / ||b|| over paired vectors.
-pub fn relative_error(a: &[Point], b: &[Point]) -> f64 {
-    let (mut num, mut den) = (0.0, 0.0);
-    for (p, q) in a.iter().zip(b) {
-        num += (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
-        den += q[0] * q[0] + q[1] * q[1];
-    }
-    if den > 0.0 {
-        libm::sqrt(num / den)
-    } else {
-        libm::sqrt(num)
     }
 }
 

@@ -24,6 +24,17 @@
 //! (Err(reason) stops the run), `readouts()`, `invariants(..)`,
 //! `vorticity_grid(..)`, `tracers`, `last_cost`, `last_remesh`,
 //! `solver_error()` and `compare::Comparison` for the solver view.
+//!
+//! Bits across targets: the direct sum, the treecode, the strip's sum, PSE,
+//! the random walk, core spreading and remeshing use libm and plain
+//! arithmetic, so a run with them gives the same bits natively and in wasm.
+//! VIC does not: rustfft's twiddles come from std's cos/sin (see
+//! `poisson::spectral::fft2`), so VIC runs agree across targets to
+//! round-off, and diverge from there as chaotic flows do. The presets whose
+//! own settings use VIC (for speed: Lamb-Oseen, the merger, the periodic
+//! sandbox) are therefore not bit-identical across targets; with
+//! `solver = direct` or `treecode` they are. The sheet's loss-of-accuracy
+//! verdict uses an FFT too, but only the verdict, never the positions.
 
 pub mod compare;
 pub mod config;
