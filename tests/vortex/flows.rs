@@ -138,3 +138,38 @@ fn point_vortex_sheet_loses_accuracy_before_moores_singularity_and_the_blob_shee
     let t = stop(0.25, 400, 300).expect("delta = 0.25 stays resolved to t = 3");
     assert!((t - 3.0).abs() < 1e-9);
 }
+
+#[test]
+fn viscous_merger_lands_near_the_published_critical_ratio() {
+    // The merger preset: a0 / d = 0.15, nu = 5e-4 (Gamma / nu = 2,000), PSE,
+    // VIC, RK2 at dt 0.05, M4' every 10 steps; the cores grow as a^2 = a0^2
+    // + 4 nu t until the pair merges.
+    let start = std::time::Instant::now();
+    let mut sim = build(Preset::Merger, |_| {}, |_| {}).expect("builds");
+    let mut ratio = None;
+    for _ in 0..800 {
+        sim.step().expect("runs");
+        if let Ok(r) = readout_result(&sim, "merger_ratio") {
+            ratio = Some(r);
+            break;
+        }
+    }
+    let ratio = ratio.expect("the pair merges by t = 40");
+    println!(
+        "viscous merger: a/b at the onset {ratio:.4} (published {}-{}), t = {:.2}, {} particles, {:.1} s",
+        MERGER_RATIO.0,
+        MERGER_RATIO.1,
+        sim.time(),
+        sim.particles.len(),
+        start.elapsed().as_secs_f64()
+    );
+    assert!((0.2..0.27).contains(&ratio), "{ratio}");
+}
+
+fn readout_result(sim: &particle_lab::vortex::Simulation, name: &str) -> Result<f64, String> {
+    sim.readouts()
+        .into_iter()
+        .find(|r| r.name == name)
+        .ok_or("no such readout")?
+        .measured
+}
