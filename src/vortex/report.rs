@@ -116,19 +116,39 @@ impl Simulation {
                     },
                 },
             ],
-            Known::Sheet { delta } => vec![Readout {
+            Known::Sheet { delta } => self.sheet_readouts(delta),
+            Known::None => Vec::new(),
+        }
+    }
+
+    fn sheet_readouts(&self, delta: f64) -> Vec<Readout> {
+        let lost = match self.lost_accuracy_at {
+            Some(t) => Ok(t),
+            None => Err(format!("resolved so far (t = {:.3})", self.time())),
+        };
+        vec![
+            Readout {
                 name: "spectral_tail",
                 label: "upper half of the sheet's spectrum",
                 measured: self.sheet_tail().ok_or_else(|| "no sheet".into()),
+                known: None,
+                note: format!(
+                    "the share of the largest mode above |k| = N/4; the run stops above {:.0e}",
+                    self.sheet_tolerance().unwrap_or(0.0)
+                ),
+            },
+            Readout {
+                name: "loss_of_accuracy",
+                label: "time the sheet stopped being resolved",
+                measured: lost,
                 known: self.known.singularity_time(),
                 note: if delta == 0.0 {
-                    "known: Moore's singularity near t = 0.375; the run stops when the tail passes its tolerance".into()
+                    "Moore's singularity near t = 0.375 (Moore 1979, Krasny 1986); round-off can win before it".into()
                 } else {
-                    "delta > 0: no singularity; the sheet rolls up".into()
+                    "delta > 0: no singularity; the sheet rolls up until N points no longer resolve it".into()
                 },
-            }],
-            Known::None => Vec::new(),
-        }
+            },
+        ]
     }
 
     fn lamb_oseen_readouts(&self) -> Vec<Readout> {

@@ -43,6 +43,8 @@ pub struct Simulation {
     pub last_cost: StepCost,
     /// The moments the last remeshing changed.
     pub last_remesh: Option<MomentChange>,
+    /// When the sheet monitor stopped the run.
+    pub lost_accuracy_at: Option<f64>,
     /// sum Gamma |x|^2 at the start (the effective viscosity's reference).
     pub initial_second_moment: f64,
     pub(crate) solver: Box<dyn VelocitySolver>,
@@ -98,6 +100,7 @@ impl Simulation {
             translation: Translation::default(),
             last_cost: StepCost::default(),
             last_remesh: None,
+            lost_accuracy_at: None,
             monitor,
             buffer: Vec::new(),
             extent,
@@ -147,7 +150,10 @@ impl Simulation {
             super::solver::sheet::delta(&self.kernel).unwrap_or(0.0),
         );
         if let Some(m) = &mut self.monitor {
-            m.check(&self.particles.x, t, delta)?;
+            if let Err(e) = m.check(&self.particles.x, t, delta) {
+                self.lost_accuracy_at = Some(t);
+                return Err(e);
+            }
         }
         Ok(())
     }
@@ -320,5 +326,10 @@ impl Simulation {
     /// The sheet monitor's last share of the spectrum's upper half.
     pub fn sheet_tail(&self) -> Option<f64> {
         self.monitor.as_ref().map(|m| m.tail)
+    }
+
+    /// The share of the upper half at which the sheet monitor stops a run.
+    pub fn sheet_tolerance(&self) -> Option<f64> {
+        self.monitor.as_ref().map(|m| m.tolerance)
     }
 }

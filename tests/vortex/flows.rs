@@ -127,13 +127,20 @@ fn point_vortex_sheet_loses_accuracy_before_moores_singularity_and_the_blob_shee
     let e = stop(0.0, 400, 50).expect_err("N = 400, delta = 0 must lose accuracy");
     println!("delta = 0, N = 400: {e}");
     assert!(e.contains("loss of accuracy at t = 0.1"), "{e}");
-    let e50 = stop(0.0, 50, 60).expect_err("N = 50, delta = 0 must lose accuracy");
-    let t50: f64 = e50["loss of accuracy at t = ".len()..]
-        .split(':')
-        .next()
-        .and_then(|s| s.parse().ok())
-        .expect("a time in the message");
-    println!("delta = 0, N = 50: stops at t = {t50} (Moore's singularity: 0.375)");
+    let mut coarse = build(
+        Preset::Sheet,
+        |p| {
+            p.delta = 0.0;
+            p.points = 50;
+        },
+        |_| {},
+    )
+    .expect("builds");
+    let e50 = (0..60)
+        .find_map(|_| coarse.step().err())
+        .expect("N = 50, delta = 0 must lose accuracy");
+    let (t50, known) = readout(&coarse, "loss_of_accuracy");
+    println!("delta = 0, N = 50: stops at t = {t50} (Moore's singularity: {known})");
     assert!((0.3..0.5).contains(&t50), "{e50}");
     let t = stop(0.25, 400, 300).expect("delta = 0.25 stays resolved to t = 3");
     assert!((t - 3.0).abs() < 1e-9);
@@ -172,4 +179,41 @@ fn readout_result(sim: &particle_lab::vortex::Simulation, name: &str) -> Result<
         .find(|r| r.name == name)
         .ok_or("no such readout")?
         .measured
+}
+
+#[test]
+fn every_preset_runs_with_its_own_settings_and_shows_its_answer() {
+    for preset in Preset::ALL {
+        let flow = preset.build(&preset.defaults()).expect("builds");
+        let mut sim = particle_lab::vortex::Simulation::from_flow(flow).expect("valid");
+        for _ in 0..5 {
+            sim.step()
+                .unwrap_or_else(|e| panic!("{}: {e}", preset.name()));
+        }
+        let readouts = sim.readouts();
+        let shown: Vec<String> = readouts
+            .iter()
+            .map(|r| match &r.measured {
+                Ok(v) => format!("{} {v:.4e} (known {:?})", r.name, r.known),
+                Err(why) => format!("{}: {why}", r.name),
+            })
+            .collect();
+        println!(
+            "{} ({} particles, {} by {}): {}",
+            preset.name(),
+            sim.particles.len(),
+            sim.config.scheme.name(),
+            sim.solver_kind().name(),
+            shown.join("; ")
+        );
+        assert_eq!(
+            readouts.is_empty(),
+            preset == Preset::Sandbox,
+            "{}",
+            preset.name()
+        );
+        assert!(readouts.iter().any(|r| r.measured.is_ok()) || preset == Preset::Sandbox);
+        let i = sim.invariants(true);
+        assert!(i.moments.circulation.is_finite() && i.energy.is_none_or(f64::is_finite));
+    }
 }
