@@ -79,6 +79,58 @@ pub fn smoothed(
     )
 }
 
+/// Gaussian blobs of core eps drawn at the nodes (inside [lo, hi]): each
+/// blob is added to a grid of spacing eps / 4 within 6 eps of it, as the
+/// product of its x and y factors (e^(-dx^2/eps^2) e^(-dy^2/eps^2): 2 x 48
+/// exponentials and 48^2 products per blob, whatever the drawing's
+/// resolution), and the nodes read that grid bilinearly (within 1.6% of the
+/// peak: for drawing; `smoothed` is the exact sum).
+fn spread_gaussians(
+    x: &[Point],
+    gamma: &[f64],
+    core: f64,
+    lo: Point,
+    hi: Point,
+    nodes: &[Point],
+) -> Vec<f64> {
+    let s = 0.25 * core;
+    let reach = 6.0 * core;
+    let axis = |a: f64, b: f64| Grid {
+        n: ((b - a + 2.0 * reach) / s).ceil() as usize + 2,
+        h: s,
+        origin: a - reach,
+        periodic: false,
+    };
+    let (gx, gy) = (axis(lo[0], hi[0]), axis(lo[1], hi[1]));
+    let mut grid = vec![0.0; gx.n * gy.n];
+    let peak = 1.0 / (std::f64::consts::PI * core * core);
+    let factors = |g: &Grid, c: f64| -> (usize, Vec<f64>) {
+        let first = (((c - reach - g.origin) / s).floor().max(0.0) as usize).min(g.n);
+        let last = (((c + reach - g.origin) / s).ceil().max(0.0) as usize).min(g.n);
+        let f = (first..last)
+            .map(|i| {
+                let d = (g.node(i) - c) / core;
+                libm::exp(-d * d)
+            })
+            .collect();
+        (first, f)
+    };
+    for (p, g) in x.iter().zip(gamma) {
+        let ((i0, fx), (j0, fy)) = (factors(&gx, p[0]), factors(&gy, p[1]));
+        for (j, b) in fy.iter().enumerate() {
+            let row = &mut grid[(j0 + j) * gx.n..(j0 + j + 1) * gx.n];
+            let w = g * peak * b;
+            for (v, a) in row[i0..i0 + fx.len()].iter_mut().zip(&fx) {
+                *v += w * a;
+            }
+        }
+    }
+    nodes
+        .iter()
+        .map(|&q| bilinear(&gx, &gy, &grid, q))
+        .collect()
+}
+
 /// omega on the lattice nodes of spacing h covering the particles (M4'
 /// binning over h^2): the axes and the values.
 pub fn lattice_vorticity(x: &[Point], gamma: &[f64], h: f64) -> Option<(Grid, Grid, Vec<f64>)> {
@@ -152,9 +204,28 @@ impl Simulation {
     ) -> Result<GridField, String> {
         check_grid(lo, hi, nx, ny)?;
         let nodes = GridField::nodes(lo, hi, nx, ny);
-        let values = self
-            .vorticity_at(&nodes)
-            .ok_or("a vortex sheet has no vorticity field to draw (draw its points)")?;
+        let spread = match self.kernel {
+            Smoothing::Gaussian { core } if self.config.diffusion == Diffusion::CoreSpreading => {
+                Some(core)
+            }
+            _ => None,
+        };
+        let cells =
+            |core: f64| ((hi[0] - lo[0]) / core + 24.0) * ((hi[1] - lo[1]) / core + 24.0) * 16.0;
+        let values = match spread {
+            Some(core) if cells(core) <= MAX_GRID as f64 => spread_gaussians(
+                &self.particles.x,
+                &self.particles.gamma,
+                core,
+                lo,
+                hi,
+                &nodes,
+            ),
+            // Cores tiny against the window: the exact sum at the nodes.
+            _ => self
+                .vorticity_at(&nodes)
+                .ok_or("a vortex sheet has no vorticity field to draw (draw its points)")?,
+        };
         Ok(GridField {
             lo,
             hi,

@@ -92,6 +92,28 @@ fn core_spreading_carries_lamb_oseen_to_its_initial_smoothing() {
     println!("core spreading: core {core:.6} (sqrt(eps0^2 + 4 nu t) = {want:.6}), vorticity error {error:.3e}");
     assert!((core - want).abs() < 1e-12);
     assert!(error < 1e-2, "error {error}");
+    // The drawn field (blobs spread on a grid of eps/4, read bilinearly)
+    // against the exact sum of the blobs at the same nodes.
+    let g = sim
+        .vorticity_grid([-3.0, -3.0], [3.0, 3.0], 61, 61)
+        .expect("plane");
+    let nodes = particle_lab::vortex::field::GridField::nodes(g.lo, g.hi, g.nx, g.ny);
+    let exact = particle_lab::vortex::field::smoothed(
+        &sim.particles.x,
+        &sim.particles.gamma,
+        &sim.kernel,
+        &nodes,
+    )
+    .expect("Gaussian");
+    let peak = exact.iter().fold(0.0f64, |m, v| m.max(*v));
+    let off = g
+        .values
+        .iter()
+        .zip(&exact)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+        / peak;
+    println!("drawn core-spreading field within {off:.2e} of its peak");
+    assert!(off < 0.02, "{off}");
     let none = lamb_oseen(0.2, eps0, Diffusion::None, 0)
         .lamb_oseen_error()
         .expect("Lamb-Oseen");
