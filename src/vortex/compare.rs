@@ -3,10 +3,11 @@
 //! (every k-th, circulations scaled by k so the field keeps its size), each
 //! solver's time per evaluation and its velocity error against the direct
 //! sum, and the N where a fast solver overtakes the direct sum (log-log
-//! interpolation between rungs). Above `DIRECT_TARGETS` targets the direct
-//! sum is timed on that many and scaled (its cost is linear in the
-//! targets), and the errors are measured there. Sliced, so a scene can run
-//! it as background work.
+//! interpolation between rungs). The direct solver (symmetric pairs) is
+//! timed whole up to `DIRECT_FULL` particles; above, its time is estimated
+//! from `fast_summation::direct_sum` on `DIRECT_TARGETS` targets scaled to
+//! N (N - 1) / 2 pairs. Errors are measured on those targets. Sliced, so a
+//! scene can run it as background work.
 
 use super::particles::{Domain, Point};
 use super::solver::{self, SolverKind, Sources};
@@ -17,6 +18,8 @@ use crate::fast_summation::{direct_sum, Smoothing};
 
 /// Targets the direct sum is evaluated on at most.
 pub const DIRECT_TARGETS: usize = 1000;
+/// Up to this N the direct solver is timed whole; above, estimated.
+pub const DIRECT_FULL: usize = 5000;
 const BATCH_MS: f64 = 4.0;
 const BATCHES: u32 = 2;
 
@@ -52,10 +55,16 @@ impl Comparison {
         kinds: &[SolverKind],
         sizes: &[usize],
     ) -> Result<Comparison, String> {
-        if matches!(sim.domain, Domain::Periodic { .. }) {
-            return Err(
-                "the periodic box has only the VIC solver: nothing to compare against".into(),
-            );
+        match sim.domain {
+            Domain::Periodic { .. } => {
+                return Err(
+                    "the periodic box has only the VIC solver: nothing to compare against".into(),
+                )
+            }
+            Domain::Strip => {
+                return Err("the strip has only its direct sum: nothing to compare against".into())
+            }
+            Domain::Free => {}
         }
         let n = sim.particles.len();
         let mut sizes: Vec<usize> = sizes
@@ -127,8 +136,11 @@ impl Comparison {
         let every = x.len().div_ceil(DIRECT_TARGETS).max(1);
         let targets: Vec<Point> = x.iter().step_by(every).copied().collect();
         let reference = direct_sum(&x, &g, &targets, &self.kernel, false).velocity();
-        if kind == SolverKind::Direct {
-            let scale = x.len() as f64 / targets.len() as f64;
+        if kind == SolverKind::Direct && x.len() > DIRECT_FULL {
+            // N T evaluations on T targets, scaled to the N (N - 1) / 2 pairs
+            // the direct solver sums (the same kernel evaluation per pair).
+            let n = x.len() as f64;
+            let scale = 0.5 * (n - 1.0) / targets.len() as f64;
             let ms = scale
                 * time_per_run(clock, BATCH_MS, BATCHES, || {
                     std::hint::black_box(direct_sum(&x, &g, &targets, &self.kernel, false));
@@ -138,7 +150,7 @@ impl Comparison {
                 n: x.len(),
                 error: 0.0,
                 ms,
-                work: (x.len() * x.len()) as u64,
+                work: (x.len() * (x.len() - 1) / 2) as u64,
             });
         }
         let mut s = solver::build(kind, self.domain)?;
@@ -159,6 +171,7 @@ impl Comparison {
         let picked: Vec<Point> = u.iter().step_by(every).copied().collect();
         let work = match kind {
             SolverKind::Vic { .. } => (cost.mesh_nodes * cost.mesh_nodes) as u64,
+            SolverKind::Direct => cost.interactions.particle_particle,
             _ => cost.interactions.interactions(),
         };
         Ok(Row {

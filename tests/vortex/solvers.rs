@@ -261,7 +261,7 @@ fn solver_comparison_on_the_current_particles() {
             r.work
         );
         match r.solver {
-            SolverKind::Direct => assert_eq!(r.error, 0.0),
+            SolverKind::Direct => assert!(r.error < 1e-13),
             SolverKind::Treecode { .. } => assert!(r.error < 1e-3),
             SolverKind::Vic { .. } => assert!(r.error.is_finite()),
         }
