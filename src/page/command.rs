@@ -29,7 +29,13 @@ pub enum Command {
     Set(Vec<(String, String)>),
     /// Steps per frame, raw.
     Speed(String),
-    /// A drag at data point (x, y) of a panel.
+    /// A press (pointer down, a tap) at data point (x, y) of a panel.
+    Press {
+        panel: String,
+        x: f64,
+        y: f64,
+    },
+    /// A drag (pointer moving, button down) at data point (x, y) of a panel.
     Drag {
         panel: String,
         x: f64,

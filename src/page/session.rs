@@ -6,6 +6,12 @@ use super::query;
 use super::request::{host_number, SceneRequest, MAX_SPEED};
 use crate::scenes::{Params, Run, SceneSpec};
 
+/// Which pointer action a Press or Drag command is.
+enum PointerKind {
+    Press,
+    Drag,
+}
+
 pub struct Session {
     pub run: Run,
     pub playing: bool,
@@ -70,6 +76,10 @@ impl Session {
 
     /// Applies one command; every way of acting on a scene comes here.
     pub fn apply(&mut self, command: Command) -> Outcome {
+        let command_kind = match command {
+            Command::Press { .. } => PointerKind::Press,
+            _ => PointerKind::Drag,
+        };
         let mut out = Outcome {
             redraw: true,
             ..Outcome::default()
@@ -102,8 +112,11 @@ impl Session {
                 self.speed = host_number(Some(&raw), "speed", spec, &mut out.notices);
                 out.url = true;
             }
-            Command::Drag { panel, x, y } => {
-                let changes = self.run.drag(&panel, x, y);
+            Command::Press { panel, x, y } | Command::Drag { panel, x, y } => {
+                let changes = match command_kind {
+                    PointerKind::Press => self.run.press(&panel, x, y),
+                    PointerKind::Drag => self.run.drag(&panel, x, y),
+                };
                 if changes.is_empty() {
                     out.redraw = false;
                 } else {

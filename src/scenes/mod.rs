@@ -102,9 +102,18 @@ pub trait Scene {
     }
 
     /// A drag at data point (x, y) of panel `panel`: the parameter changes it
-    /// asks for, as raw values (none by default).
+    /// asks for, as raw values (none by default). Called while the pointer
+    /// moves with the button down.
     fn drag(&self, _panel: &str, _x: f64, _y: f64) -> Vec<(&'static str, String)> {
         Vec::new()
+    }
+
+    /// A press (pointer down, a tap) at data point (x, y) of `panel`: the
+    /// parameter changes it asks for. By default the same as a drag there;
+    /// a scene where a press and a drag differ (drop a vortex where you
+    /// tap, move it while you drag) says so here.
+    fn press(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
+        self.drag(panel, x, y)
     }
 
     /// Parameters that do nothing with the current choices, each with why

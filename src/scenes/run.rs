@@ -129,6 +129,10 @@ impl Run {
         self.scene.drag(panel, x, y)
     }
 
+    pub fn press(&self, panel: &str, x: f64, y: f64) -> Vec<(&'static str, String)> {
+        self.scene.press(panel, x, y)
+    }
+
     /// Parameters the current choices make irrelevant, with why.
     pub fn inactive(&self) -> Vec<(&'static str, &'static str)> {
         self.scene.inactive()

@@ -125,7 +125,7 @@ impl Host {
     pub fn command(&mut self, command: Command) -> Outcome {
         let set = matches!(
             command,
-            Command::Set(_) | Command::Drag { .. } | Command::Speed(_)
+            Command::Set(_) | Command::Press { .. } | Command::Drag { .. } | Command::Speed(_)
         );
         let reset = command == Command::Reset;
         let out = self.session.apply(command);

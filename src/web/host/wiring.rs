@@ -128,10 +128,11 @@ fn wire_pointer(host: &Shared) {
                 .iter()
                 .find_map(|l| l.to_data(px, py).map(|(x, y)| (l.id, x, y)));
             if let Some((panel, x, y)) = hit {
-                let out = h.command(Command::Drag {
-                    panel: panel.to_string(),
-                    x,
-                    y,
+                let panel = panel.to_string();
+                let out = h.command(if always {
+                    Command::Press { panel, x, y }
+                } else {
+                    Command::Drag { panel, x, y }
                 });
                 if out.url {
                     e.prevent_default();
