@@ -116,6 +116,14 @@ pub trait Scene {
         self.drag(panel, x, y)
     }
 
+    /// One or two sentences of what the picture shows now, for a screen
+    /// reader (the page's live description): which schemes are stable at
+    /// this z, the fitted exponent and the horizon. None: the page makes
+    /// one from the first readouts.
+    fn describe(&self) -> Option<String> {
+        None
+    }
+
     /// Parameters that do nothing with the current choices, each with why
     /// ("eccentricity": "only the Kepler problem has one"): the page greys
     /// them out.

@@ -133,6 +133,30 @@ impl Run {
         self.scene.press(panel, x, y)
     }
 
+    /// What the picture shows now, in words: the scene's own description,
+    /// or the step and the first readouts.
+    pub fn describe(&self) -> String {
+        let status = match self.divergence_message() {
+            Some(m) => format!("{m}. "),
+            None => String::new(),
+        };
+        if let Some(d) = self.scene.describe() {
+            return format!("{status}{d}");
+        }
+        let readings: Vec<String> = self
+            .observables()
+            .into_iter()
+            .take(4)
+            .map(|o| format!("{}: {}", o.label, o.reading.text()))
+            .collect();
+        format!(
+            "{status}{} at step {}. {}.",
+            self.spec.title,
+            self.steps,
+            readings.join("; ")
+        )
+    }
+
     /// Parameters the current choices make irrelevant, with why.
     pub fn inactive(&self) -> Vec<(&'static str, &'static str)> {
         self.scene.inactive()

@@ -29,3 +29,16 @@ test('the gallery and every scene pass the audit', async ({ page }) => {
   }
   expect(problems).toEqual([]);
 });
+
+test('the figure has a live text description that follows the run, at a calm rate', async ({ page }) => {
+  await page.goto('./?scene=stability');
+  await sceneReady(page);
+  const description = page.locator('#description');
+  await expect(description).toHaveAttribute('aria-live', 'polite');
+  await expect(page.locator('canvas#figure')).toHaveAttribute('aria-describedby', 'description');
+  await expect(description).toContainText('step 0');
+  await page.locator('#step').click();
+  await expect(description).toContainText('step 1', { timeout: 5_000 });
+  // The readouts change every frame: they are not a live region.
+  expect(await page.locator('#readouts').getAttribute('aria-live')).toBeNull();
+});

@@ -54,6 +54,8 @@ pub struct Host {
     alive: bool,
     /// The page's state listeners (`SceneHandle::onState`).
     listeners: Vec<js_sys::Function>,
+    /// When the live description was last updated (ms).
+    last_described: f64,
 }
 
 pub type Shared = Rc<RefCell<Host>>;
@@ -84,6 +86,7 @@ pub fn mount_with(root: &web_sys::Element, req: SceneRequest, ids: Ids) -> Share
         ids: ids.clone(),
         alive: true,
         listeners: Vec::new(),
+        last_described: f64::NEG_INFINITY,
     }));
     let weak = Rc::downgrade(&host);
     let changed = move |name: &str, raw: String| {

@@ -19,6 +19,8 @@ pub struct Elements {
     pub embed_code: HtmlInputElement,
     pub panel: Element,
     pub readouts: Element,
+    /// What the picture shows, in words, for screen readers (live, calm).
+    pub description: Element,
     /// The scene's whole page (what goes fullscreen).
     pub page: Element,
 }
@@ -81,8 +83,13 @@ pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
     let share = labelled_output(&links, &ids.of("share-link"), "link to this state");
     let embed_code = labelled_output(&links, &ids.of("embed-code"), "iframe snippet");
     append(&main_col, &links);
+    let description = el("p", "sr-only", "");
+    attr(&description, "id", &ids.of("description"));
+    attr(&description, "aria-live", "polite");
+    append(&main_col, &description);
+    attr(&canvas, "aria-describedby", &ids.of("description"));
+    // The readouts change every frame: read on demand, not announced.
     let readouts = el("section", "readouts", "");
-    attr(&readouts, "aria-live", "polite");
     attr(&readouts, "aria-label", "observables");
     attr(&readouts, "id", &ids.of("readouts"));
     append(&main_col, &readouts);
@@ -110,6 +117,7 @@ pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
         embed_code,
         panel,
         readouts,
+        description,
         page,
     }
 }

@@ -10,6 +10,9 @@ use crate::web::dom::{attr, show, window};
 use plotters::prelude::IntoDrawingArea;
 use std::cell::RefCell;
 
+/// The live description is updated at most this often (ms).
+const DESCRIBE_EVERY_MS: f64 = 2000.0;
+
 thread_local! {
     /// What the last drawing placed, for [`layout_report`].
     static LAST: RefCell<Drawing> = RefCell::new(Drawing::default());
@@ -67,6 +70,21 @@ impl Host {
         attr(canvas, "data-steps", &self.session.run.steps().to_string());
         attr(canvas, "data-step-ms", &format!("{:.2}", self.costs.0));
         attr(canvas, "data-render-ms", &format!("{:.2}", self.costs.1));
+        self.describe();
+    }
+
+    /// The live description for screen readers, at a calm rate: at most
+    /// every DESCRIBE_EVERY_MS, and only when its words changed.
+    fn describe(&mut self) {
+        let now = window().performance().map_or(0.0, |p| p.now());
+        if now - self.last_described < DESCRIBE_EVERY_MS {
+            return;
+        }
+        let text = self.session.run.describe();
+        if self.els.description.text_content().as_deref() != Some(text.as_str()) {
+            self.els.description.set_text_content(Some(&text));
+        }
+        self.last_described = now;
     }
 
     /// Embedded or fullscreen, the figure fits the window's height (under
