@@ -239,6 +239,7 @@ impl Host {
             self.costs.1 = 0.9 * self.costs.1 + 0.1 * (now() - begin);
             self.post_state(now());
         }
+        self.describe();
     }
 }
 

@@ -70,12 +70,11 @@ impl Host {
         attr(canvas, "data-steps", &self.session.run.steps().to_string());
         attr(canvas, "data-step-ms", &format!("{:.2}", self.costs.0));
         attr(canvas, "data-render-ms", &format!("{:.2}", self.costs.1));
-        self.describe();
     }
 
     /// The live description for screen readers, at a calm rate: at most
     /// every DESCRIBE_EVERY_MS, and only when its words changed.
-    fn describe(&mut self) {
+    pub(super) fn describe(&mut self) {
         let now = window().performance().map_or(0.0, |p| p.now());
         if now - self.last_described < DESCRIBE_EVERY_MS {
             return;
