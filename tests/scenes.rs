@@ -5,67 +5,10 @@
 //! Also what each scene declares for the page: what to try, the
 //! parameters that do not apply (which must be parameters it has).
 
-use particle_lab::render::{Figure, Item};
-use particle_lab::scenes::{registry, Kind, Params, Reading, Run, SceneSpec};
+mod honest;
 
-const BANNED: [&str; 4] = ["undefined", "NaN", "Infinity", "unbounded"];
-
-/// Every text the page or the CLI shows of a run.
-fn texts(run: &Run) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for o in run.observables() {
-        if let Reading::Number { value, .. } = o.reading {
-            assert!(
-                value.is_finite(),
-                "{}: {} reads {value}",
-                run.spec.name,
-                o.name
-            );
-        }
-        out.extend([o.label, o.reading.text()]);
-    }
-    for s in run.series() {
-        out.push(s.name);
-        out.extend(s.columns);
-    }
-    out.extend(figure_texts(&run.figure()));
-    out.extend(run.divergence_message());
-    out.extend(run.notes().iter().cloned());
-    out.extend(run.inactive().iter().map(|(_, why)| why.to_string()));
-    out.extend(run.still().map(String::from));
-    out
-}
-
-fn figure_texts(f: &Figure) -> Vec<String> {
-    let mut out = Vec::new();
-    for p in &f.panels {
-        out.extend([p.title.clone(), p.x.label.clone(), p.y.label.clone()]);
-        out.extend(p.colorbar.iter().map(|c| c.label.clone()));
-        for item in &p.items {
-            match item {
-                Item::Line { label, .. }
-                | Item::Markers { label, .. }
-                | Item::Rects { label, .. } => out.extend(label.clone()),
-                Item::Text { text, .. } => out.push(text.clone()),
-                Item::Field { scale, .. } => out.push(scale.label.clone()),
-            }
-        }
-    }
-    out
-}
-
-fn assert_honest(run: &Run, when: &str) {
-    for t in texts(run) {
-        for word in BANNED {
-            assert!(
-                !t.contains(word),
-                "{} ({when}, {:?}): '{t}' says {word}",
-                run.spec.name,
-                run.params.changed_pairs()
-            );
-        }
-    }
-}
+use honest::assert_honest;
+use particle_lab::scenes::{registry, Kind, ParamSpec, Params, Run, SceneSpec};
 
 /// A scene, its parameter pairs, the steps to run, and a word the
 /// divergence message must hold.
@@ -214,5 +157,43 @@ fn the_cases_seen_in_issue_11_read_honestly_once_their_sweeps_finish() {
         assert_honest(&run, "at load");
         run.finish_work(&clock());
         assert_honest(&run, "after its sweeps");
+    }
+}
+
+/// What a scene corrects because of other values stays inside the
+/// corrected parameter's own range, so the link it leaves opens the same
+/// state with nothing to correct (the fuzz harness found md's cutoff at
+/// cells = 2 and density 1.2 shortened to 1.494, below its range). Tried
+/// at every range's ends, one at a time and all together.
+#[test]
+fn a_corrected_value_stays_inside_its_own_range_at_every_corner() {
+    for spec in registry() {
+        let ranges: Vec<_> = spec
+            .params
+            .iter()
+            .filter(|p| matches!(p.kind, Kind::Range { .. }))
+            .collect();
+        let ends = |p: &ParamSpec, hi: bool| match p.kind {
+            Kind::Range { min, max, .. } => if hi { max } else { min }.to_string(),
+            _ => unreachable!(),
+        };
+        let mut corners: Vec<Vec<(&str, String)>> = Vec::new();
+        for hi in [false, true] {
+            corners.push(ranges.iter().map(|p| (p.name, ends(p, hi))).collect());
+            corners.extend(ranges.iter().map(|p| vec![(p.name, ends(p, hi))]));
+        }
+        for set in corners {
+            let pairs: Vec<(&str, &str)> = set.iter().map(|(k, v)| (*k, v.as_str())).collect();
+            let run = run_with(spec, &pairs);
+            for (name, value) in run.params.iter() {
+                let p = spec.params.iter().find(|p| p.name == name).unwrap();
+                let (_, note) = p.parse(&value.to_string()).unwrap();
+                assert!(
+                    note.is_none(),
+                    "{} at {pairs:?}: {name} = {value} is outside its range",
+                    spec.name
+                );
+            }
+        }
     }
 }

@@ -22,6 +22,8 @@ pub struct Session {
     pub origins: Vec<String>,
     /// Steps of a shared link not replayed yet, and how many there were.
     replay: (u64, u64),
+    /// What those steps are, for the progress bar.
+    replay_label: &'static str,
     /// Background work was under way at the last frame.
     working: bool,
 }
@@ -61,6 +63,7 @@ impl Session {
             controls: req.controls.clone(),
             origins: req.origins.clone(),
             replay: (req.steps, req.steps),
+            replay_label: "replaying the shared link",
             working: false,
         }
     }
@@ -92,7 +95,14 @@ impl Session {
             Command::Play => self.set_playing(true, &mut out),
             Command::Pause => self.set_playing(false, &mut out),
             Command::Step(n) => {
-                if self.replaying() {
+                // One step at once; more (a message may ask for 100,000)
+                // are taken in frame-sized slices, with progress, so the
+                // page never freezes on a heavy scene.
+                if n > 1 || self.replaying() {
+                    if !self.replaying() {
+                        self.replay = (0, 0);
+                        self.replay_label = "taking the steps asked for";
+                    }
                     self.replay.0 += n;
                     self.replay.1 += n;
                 } else {
@@ -209,10 +219,7 @@ impl Session {
             let (left, total) = self.replay;
             let done = 1.0 - left as f64 / total.max(1) as f64;
             f.progress = Some((
-                format!(
-                    "replaying the shared link: step {} of {total}",
-                    total - left
-                ),
+                format!("{}: step {} of {total}", self.replay_label, total - left),
                 done,
             ));
             f.redraw = true;
@@ -220,7 +227,14 @@ impl Session {
             return f;
         }
         if self.playing {
-            self.run.advance(self.speed);
+            // `speed` steps per frame at most: at least one, and no more
+            // than fit in the frame's budget (speed = 1000 on 32,000 atoms
+            // would otherwise hold a frame for seconds).
+            for taken in 0..self.speed {
+                if (taken > 0 && clock() - begin >= budget_ms) || !self.run.step() {
+                    break;
+                }
+            }
             f.redraw = true;
             if self.run.divergence_message().is_some() {
                 self.playing = false;
@@ -314,6 +328,33 @@ mod tests {
     }
 
     #[test]
+    fn many_steps_asked_at_once_and_a_high_speed_respect_the_frame_budget() {
+        let mut s = session("?scene=stability&speed=1000");
+        s.apply(Command::Step(300));
+        assert_eq!(s.run.steps(), 0, "queued, not taken inside the command");
+        let clock = ticking(); // one millisecond per reading
+        let f = s.frame(&clock, 20.0);
+        let (label, _) = f.progress.expect("progress while stepping");
+        assert!(label.starts_with("taking the steps asked for"), "{label}");
+        assert!(
+            s.run.steps() > 0 && s.run.steps() < 300,
+            "{}",
+            s.run.steps()
+        );
+        while s.replaying() {
+            s.frame(&clock, 20.0);
+        }
+        assert_eq!(s.run.steps(), 300);
+        s.apply(Command::Play);
+        s.frame(&clock, 20.0);
+        let taken = s.run.steps() - 300;
+        assert!(
+            (1..1000).contains(&taken),
+            "{taken} steps in one 20 ms frame"
+        );
+    }
+
+    #[test]
     fn the_frame_after_background_work_ends_draws_the_result() {
         let mut s = session("?scene=roundoff&t_final=0.3");
         let clock = ticking();
@@ -375,6 +416,10 @@ mod tests {
     fn a_diverged_run_does_not_play_and_says_reset() {
         let mut s = session("?scene=stability&scheme=euler&dt=3&alpha_re=-1&alpha_im=0");
         s.apply(Command::Step(20_000));
+        let clock = ticking();
+        while s.replaying() {
+            s.frame(&clock, 50.0);
+        }
         assert!(
             s.run.divergence_message().is_some(),
             "expected a divergence"

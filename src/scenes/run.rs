@@ -295,10 +295,21 @@ impl Report {
 }
 
 /// One series as a CSV block (also what the browser's CSV export writes).
+/// A gap (a point not computed yet, a value that has none) is an empty
+/// cell, as it is null in the JSON, never "NaN" or "inf".
 pub fn series_csv(s: &Series) -> String {
     let mut out = format!("\n# series {}\n{}\n", s.name, s.columns.join(","));
     for r in &s.rows {
-        let cells: Vec<String> = r.iter().map(|x| x.to_string()).collect();
+        let cells: Vec<String> = r
+            .iter()
+            .map(|x| {
+                if x.is_finite() {
+                    x.to_string()
+                } else {
+                    String::new()
+                }
+            })
+            .collect();
         out.push_str(&cells.join(","));
         out.push('\n');
     }

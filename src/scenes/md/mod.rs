@@ -23,7 +23,7 @@ static PARAMS: [ParamSpec; 9] = [
         .help("Atoms per unit volume (in.lj: 0.8442)."),
     ParamSpec::number("temperature", "initial temperature", "1.44", 0.05, 5.0)
         .help("Velocities from the seed, 3N - 3 degrees of freedom."),
-    ParamSpec::number("rc", "cutoff rc", "2.5", 1.5, 5.0).help(
+    ParamSpec::number("rc", "cutoff rc", "2.5", 1.4, 5.0).help(
         "The Lennard-Jones cutoff; at most half the box (a longer one is shortened, with a note).",
     ),
     ParamSpec::choice("cutoff", "cutoff treatment", "truncated", &Cutoff::OPTIONS)
