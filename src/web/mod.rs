@@ -8,7 +8,6 @@ mod controls;
 pub mod dom;
 mod gallery;
 pub mod host;
-mod messages;
 mod panic;
 mod svg;
 
@@ -73,4 +72,10 @@ fn bench_page(root: &web_sys::Element, name: &str) {
 #[wasm_bindgen]
 pub fn debug_panic() {
     panic!("debug_panic was called");
+}
+
+/// The wasm linear memory in bytes (it only grows), for the soak script.
+#[wasm_bindgen]
+pub fn memory_bytes() -> f64 {
+    (core::arch::wasm32::memory_size::<0>() * 65_536) as f64
 }

@@ -1,9 +1,9 @@
 //! The host's side of embedding: commands from the embedding page and the
 //! state posted back to it (the protocol is in `crate::page::command`).
 
+use super::messages;
 use super::{Host, POST_EVERY_MS};
 use crate::page::Command;
-use crate::web::messages;
 use serde_json::{json, Value};
 
 impl Host {

@@ -5,6 +5,7 @@
 //! (`embedding`).
 
 mod embedding;
+mod messages;
 mod page;
 mod readouts;
 mod render;
@@ -16,7 +17,7 @@ pub use render::layout_report;
 use super::canvas::TextSizes;
 use super::controls::{self, Control};
 use super::dom::{on, window, Ids};
-use super::messages;
+
 use crate::page::{Command, Outcome, SceneRequest, Session};
 use crate::render::chart::PanelLayout;
 use crate::scenes::Run;

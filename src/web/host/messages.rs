@@ -3,9 +3,9 @@
 //! `crate::page::command`, natively tested; this module only sends and
 //! listens.
 
-use super::dom::window;
-use super::host::Shared;
+use super::Shared;
 use crate::page::command;
+use crate::web::dom::window;
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
