@@ -2,10 +2,14 @@
 //! z axis) and pitch (towards the viewer), so the atoms and the box edges
 //! can be seen from any side by dragging.
 
+use glam::{DMat3, DVec3};
+
+/// World to view: a turn by yaw about the box's z axis, then the view
+/// tilted by pitch; the view's x and y are the screen's, its z the depth
+/// (larger is nearer).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
-    yaw: f64,
-    pitch: f64,
+    view: DMat3,
 }
 
 impl Default for Camera {
@@ -18,22 +22,25 @@ impl Default for Camera {
 pub const REACH: f64 = 0.9;
 
 impl Camera {
-    /// Angles in degrees.
+    /// Angles in degrees (sines through libm, as everywhere).
     pub fn new(yaw: f64, pitch: f64) -> Self {
-        Camera {
-            yaw: yaw.to_radians(),
-            pitch: pitch.to_radians(),
-        }
+        let (yaw, pitch) = (yaw.to_radians(), pitch.to_radians());
+        let (sy, cy) = (libm::sin(yaw), libm::cos(yaw));
+        let (sp, cp) = (libm::sin(pitch), libm::cos(pitch));
+        let turn = DMat3::from_cols(DVec3::new(cy, sy, 0.0), DVec3::new(-sy, cy, 0.0), DVec3::Z);
+        let tilt = DMat3::from_cols(
+            DVec3::X,
+            DVec3::new(0.0, -sp, -cp),
+            DVec3::new(0.0, cp, -sp),
+        );
+        Camera { view: tilt * turn }
     }
 
     /// Screen (x, y) and depth (larger is nearer) of a point given relative
     /// to the box centre.
     pub fn project(&self, p: [f64; 3]) -> (f64, f64, f64) {
-        let (sy, cy) = (libm::sin(self.yaw), libm::cos(self.yaw));
-        let (sp, cp) = (libm::sin(self.pitch), libm::cos(self.pitch));
-        let x1 = p[0] * cy - p[1] * sy;
-        let y1 = p[0] * sy + p[1] * cy;
-        (x1, p[2] * cp - y1 * sp, -(y1 * cp + p[2] * sp))
+        let v = self.view * DVec3::from_array(p);
+        (v.x, v.y, v.z)
     }
 
     /// The angles a drag to screen point (x, y) asks for: across the view
