@@ -9,7 +9,8 @@
 //! given, and must leave a URL that reproduces the state shown.
 //!
 //! Seeded: a failure prints the seed; `PARTICLE_LAB_FUZZ_SEED=S` replays
-//! from it, `PARTICLE_LAB_FUZZ_CASES=N` sets the cases per scene.
+//! from it, `PARTICLE_LAB_FUZZ_CASES=N` sets the cases per scene and
+//! `PARTICLE_LAB_FUZZ_SCENES=a,b` limits it to those scenes.
 
 mod honest;
 
@@ -284,7 +285,11 @@ fn every_scene_survives_random_urls_and_commands() {
     let base = env_number("PARTICLE_LAB_FUZZ_SEED", 19);
     let cases = env_number("PARTICLE_LAB_FUZZ_CASES", 12);
     let mut failures = Vec::new();
+    let only = std::env::var("PARTICLE_LAB_FUZZ_SCENES").unwrap_or_default();
     for (i, spec) in registry().iter().enumerate() {
+        if !only.is_empty() && !only.split(',').any(|s| s == spec.name) {
+            continue;
+        }
         let began = std::time::Instant::now();
         for c in 0..cases {
             let seed = base.wrapping_mul(1_000_003) ^ ((i as u64) << 32 | c);
