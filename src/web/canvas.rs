@@ -206,6 +206,17 @@ pub fn measure_text<T: BackendTextStyle>(
     context.set_font(&key.0);
     let width = context.measure_text(text).map_or(0.0, |m| m.width()).ceil() as u32;
     let size = (width, (LINE_HEIGHT * style.size()).round() as u32);
-    sizes.borrow_mut().insert(key, size);
+    let mut cache = sizes.borrow_mut();
+    // Live labels (a number in a title) are new strings every frame, and a
+    // cache that only grows grows with them (roundoff's wasm memory went
+    // from 4.3 to 13.8 MB in 90 s of play, scripts/soak.mjs). Starting
+    // over when full keeps it bounded.
+    if cache.len() >= MAX_CACHED {
+        cache.clear();
+    }
+    cache.insert(key, size);
     size
 }
+
+/// Text sizes kept at most (the labels of a few hundred frames).
+const MAX_CACHED: usize = 4096;
