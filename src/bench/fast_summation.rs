@@ -6,8 +6,8 @@
 //! the treecode's and the FMM's errors are measured on those same targets.
 
 use super::{time_per_run, Table};
+use crate::fast_summation::choices::{particles, Distribution};
 use crate::fast_summation::{direct_sum, Fmm, Params, Smoothing, Treecode};
-use crate::md::rng::SplitMix64;
 
 const SIZES: [usize; 6] = [300, 1_000, 3_000, 10_000, 30_000, 100_000];
 const DIRECT_TARGETS: usize = 2_000;
@@ -17,10 +17,7 @@ const FMM_ORDER: usize = 6;
 const BATCHES: u32 = 3;
 
 fn mixed(n: usize) -> (Vec<[f64; 2]>, Vec<f64>) {
-    let mut rng = SplitMix64(2026);
-    let pts = (0..n).map(|_| [rng.uniform(), rng.uniform()]).collect();
-    let qs = (0..n).map(|_| 2.0 * rng.uniform() - 1.0).collect();
-    (pts, qs)
+    particles(Distribution::Uniform, n, 2026)
 }
 
 pub fn fast_summation(clock: &dyn Fn() -> f64) -> Table {

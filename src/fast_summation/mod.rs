@@ -13,12 +13,18 @@
 //!   one target opened).
 //! - `fmm`: the fast multipole method on the same tree and multipoles
 //!   (M2L by a dual-tree walk, L2L, L2P), O(N), sources = targets.
+//! - `choices`: the kernels and particle sets by name, for scenes.
+//! - `accuracy`, `cost`: the treecode's error against theta and p, and
+//!   time against N for every method, as work done in slices.
 //!
 //! The vortex scene calls `direct::direct_sum(&x, &gamma, &x, &kernel,
 //! false).velocity()` or `treecode::Treecode::new(&x, &gamma,
 //! params)?.evaluate(&x, &kernel, false).velocity()` or
 //! `fmm::Fmm::new(&x, &gamma, params)?.evaluate(&kernel, false).velocity()`.
 
+pub mod accuracy;
+pub mod choices;
+pub mod cost;
 pub mod direct;
 pub mod fmm;
 pub mod kernel;

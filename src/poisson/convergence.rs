@@ -44,23 +44,75 @@ pub fn relaxation_rate(
     fit_from: usize,
     seed: u64,
 ) -> MeasuredRate {
-    let mesh = Mesh::dirichlet_unit_square(n);
-    let mut e = random_field(mesh, seed);
-    let zero = Field::zeros(mesh);
-    let mut scratch = Field::zeros(mesh);
-    let mut work = Work::default();
-    let mut norms = Vec::with_capacity(sweeps + 1);
-    norms.push(e.l2());
-    for _ in 0..sweeps {
-        relaxation.sweep(&mut e, &zero, &mut scratch, &mut work);
+    let mut run = RateRun::new(relaxation, n, sweeps, fit_from, seed);
+    while run.advance(usize::MAX) {}
+    run.result()
+}
+
+/// `relaxation_rate` a few sweeps at a time, for work done in slices.
+pub struct RateRun {
+    pub relaxation: Relaxation,
+    pub mesh: Mesh,
+    pub sweeps: usize,
+    pub fit_from: usize,
+    e: Field,
+    zero: Field,
+    scratch: Field,
+    work: Work,
+    /// ||e_k|| so far.
+    pub norms: Vec<f64>,
+}
+
+impl RateRun {
+    pub fn new(
+        relaxation: Relaxation,
+        n: usize,
+        sweeps: usize,
+        fit_from: usize,
+        seed: u64,
+    ) -> Self {
+        let mesh = Mesh::dirichlet_unit_square(n);
+        let e = random_field(mesh, seed);
+        let mut norms = Vec::with_capacity(sweeps + 1);
         norms.push(e.l2());
+        RateRun {
+            relaxation,
+            mesh,
+            sweeps,
+            fit_from,
+            e,
+            zero: Field::zeros(mesh),
+            scratch: Field::zeros(mesh),
+            work: Work::default(),
+            norms,
+        }
     }
-    MeasuredRate {
-        n,
-        h: mesh.h,
-        rate: measured_rate(&norms, fit_from, norms.len()),
-        theory: rho_of(&relaxation, mesh.h).map(rate),
-        notes: notes_rho_of(&relaxation, n).map(rate),
-        norms,
+
+    /// Up to `max` more sweeps; false once all `sweeps` are done.
+    pub fn advance(&mut self, max: usize) -> bool {
+        let left = self.sweeps + 1 - self.norms.len();
+        for _ in 0..left.min(max) {
+            self.relaxation
+                .sweep(&mut self.e, &self.zero, &mut self.scratch, &mut self.work);
+            self.norms.push(self.e.l2());
+        }
+        self.norms.len() <= self.sweeps
+    }
+
+    /// The fraction of the sweeps done.
+    pub fn progress(&self) -> f64 {
+        (self.norms.len() - 1) as f64 / self.sweeps.max(1) as f64
+    }
+
+    /// The rate fitted over the sweeps done from `fit_from` on.
+    pub fn result(&self) -> MeasuredRate {
+        MeasuredRate {
+            n: self.mesh.n,
+            h: self.mesh.h,
+            rate: measured_rate(&self.norms, self.fit_from, self.norms.len()),
+            theory: rho_of(&self.relaxation, self.mesh.h).map(rate),
+            notes: notes_rho_of(&self.relaxation, self.mesh.n).map(rate),
+            norms: self.norms.clone(),
+        }
     }
 }

@@ -113,3 +113,39 @@ pub fn measured_rate(norms: &[f64], from: usize, to: usize) -> f64 {
         .collect();
     -crate::numerics::fit::line(&pts).0
 }
+
+/// The factor per iteration once a solve has settled, from its norms
+/// (n_0, n_1, ...): the geometric mean over the last `window` steps that
+/// all stay above `floor` times n_0 (below it the norms are round-off),
+/// leaving out the first `skip` steps (a transient, or full multigrid's
+/// first pass, which is not one of its cycles). None with fewer than two
+/// such steps.
+pub fn settled_factor(norms: &[f64], floor: f64, window: usize, skip: usize) -> Option<f64> {
+    let first = *norms.first()?;
+    if first <= 0.0 {
+        return None;
+    }
+    let above = norms.iter().take_while(|&&v| v > floor * first).count();
+    let end = above.checked_sub(1)?;
+    let start = end.saturating_sub(window).max(skip);
+    (end >= start + 2).then(|| libm::pow(norms[end] / norms[start], 1.0 / (end - start) as f64))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::settled_factor;
+
+    #[test]
+    fn the_settled_factor_skips_the_transient_and_stops_at_the_floor() {
+        // 1, then 0.1 per step down to 1e-14, then stuck at round-off.
+        let mut norms = vec![1.0, 0.5];
+        for k in 1..14 {
+            norms.push(0.5 * libm::pow(0.1, k as f64));
+        }
+        norms.extend([3e-15, 2e-15, 3e-15]);
+        let f = settled_factor(&norms, 1e-11, 5, 1).expect("enough steps");
+        assert!((f - 0.1).abs() < 1e-12, "{f}");
+        assert_eq!(settled_factor(&norms[..3], 1e-11, 5, 1), None);
+        assert_eq!(settled_factor(&[0.0, 0.0, 0.0], 1e-11, 5, 0), None);
+    }
+}

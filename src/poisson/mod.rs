@@ -13,7 +13,11 @@
 //! - `solver`, `iteration`: every solver behind one trait, stepped one
 //!   iteration at a time with its residual history.
 //! - `problems`, `paths`: known solutions; discretise-then-invert against
-//!   invert-then-discretise (eqs. 62-63).
+//!   invert-then-discretise (eqs. 62-63), and their convergence study.
+//! - `modes`: a field in the Laplacian's eigenmodes, its smooth and
+//!   oscillatory parts (what relaxation damps and what it leaves).
+//! - `race`, `scaling`: every solver on one problem against iterations and
+//!   time; the factor per iteration as n grows. Both are `work::Sliced`.
 //!
 //! A scene drives it as: `solver::build(kind, mesh, &options)`, then
 //! `iteration::Iteration::new(solver, u0, f, exact)` and `step()` per
@@ -23,11 +27,14 @@ pub mod convergence;
 pub mod iteration;
 pub mod iteration_matrix;
 pub mod mesh;
+pub mod modes;
 pub mod multigrid;
 pub mod operator;
 pub mod paths;
 pub mod problems;
+pub mod race;
 pub mod relaxation;
+pub mod scaling;
 pub mod solver;
 pub mod spectral;
 pub mod theory;

@@ -21,48 +21,38 @@ pub trait Solver {
     }
 }
 
-/// The solvers, by name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SolverKind {
-    Jacobi,
-    GaussSeidel,
-    RedBlack,
-    Sor,
-    VCycle,
-    WCycle,
-    FullMultigrid,
-    /// The rapid solve of the mesh's boundary: FFT (periodic), sine
-    /// transform (Dirichlet), domain doubling (free space).
-    Fft,
+crate::choice_enum! {
+    /// The solvers, by name (the one list every scene and benchmark derives
+    /// its choices from).
+    pub enum SolverKind {
+        Jacobi = ("jacobi", "Jacobi"),
+        GaussSeidel = ("gauss_seidel", "Gauss-Seidel (lexicographic)"),
+        RedBlack = ("red_black", "Gauss-Seidel (red-black)"),
+        Sor = ("sor", "SOR"),
+        VCycle = ("v_cycle", "multigrid V-cycle"),
+        WCycle = ("w_cycle", "multigrid W-cycle"),
+        FullMultigrid = ("fmg", "full multigrid"),
+        /// The rapid solve of the mesh's boundary: FFT (periodic), sine
+        /// transform (Dirichlet), domain doubling (free space).
+        Fft = ("fft", "FFT / sine transform"),
+    }
 }
 
 impl SolverKind {
-    pub const ALL: [SolverKind; 8] = [
-        SolverKind::Jacobi,
-        SolverKind::GaussSeidel,
-        SolverKind::RedBlack,
-        SolverKind::Sor,
-        SolverKind::VCycle,
-        SolverKind::WCycle,
-        SolverKind::FullMultigrid,
-        SolverKind::Fft,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            SolverKind::Jacobi => "jacobi",
-            SolverKind::GaussSeidel => "gauss_seidel",
-            SolverKind::RedBlack => "red_black",
-            SolverKind::Sor => "sor",
-            SolverKind::VCycle => "v_cycle",
-            SolverKind::WCycle => "w_cycle",
-            SolverKind::FullMultigrid => "fmg",
-            SolverKind::Fft => "fft",
-        }
+    /// Jacobi, Gauss-Seidel (both orderings) and SOR: one sweep per iteration.
+    pub fn is_relaxation(self) -> bool {
+        matches!(
+            self,
+            SolverKind::Jacobi | SolverKind::GaussSeidel | SolverKind::RedBlack | SolverKind::Sor
+        )
     }
 
-    pub fn from_name(name: &str) -> Option<SolverKind> {
-        SolverKind::ALL.into_iter().find(|k| k.name() == name)
+    /// V, W and full multigrid: one cycle per iteration.
+    pub fn is_multigrid(self) -> bool {
+        matches!(
+            self,
+            SolverKind::VCycle | SolverKind::WCycle | SolverKind::FullMultigrid
+        )
     }
 
     /// Whether this solver can run on a mesh with this boundary.

@@ -13,6 +13,7 @@ pub mod md;
 pub mod mollifiers;
 pub mod neighbours;
 pub mod params;
+pub mod poisson;
 pub mod reading;
 pub mod remeshing;
 pub mod roundoff;
@@ -172,7 +173,7 @@ pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 8] = [
+    static SCENES: [SceneSpec; 9] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
@@ -181,6 +182,7 @@ pub fn registry() -> &'static [SceneSpec] {
         lyapunov::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
+        poisson::SPEC,
     ];
     &SCENES
 }

@@ -35,6 +35,25 @@ impl Cycle {
     }
 }
 
+crate::choice_enum! {
+    /// Multigrid's smoother, by name (the relaxation of the same name).
+    pub enum Smoother {
+        RedBlack = ("red_black", "red-black Gauss-Seidel"),
+        GaussSeidel = ("gauss_seidel", "lexicographic Gauss-Seidel"),
+        DampedJacobi = ("damped_jacobi", "damped Jacobi (ω = 4/5)"),
+    }
+}
+
+impl Smoother {
+    pub fn relaxation(self) -> Relaxation {
+        match self {
+            Smoother::RedBlack => Relaxation::red_black(),
+            Smoother::GaussSeidel => Relaxation::gauss_seidel(),
+            Smoother::DampedJacobi => Relaxation::damped_jacobi(),
+        }
+    }
+}
+
 /// A multigrid method's parts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
