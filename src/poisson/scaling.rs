@@ -7,7 +7,11 @@
 //!   sweeps (Jacobi), n^2 (Gauss-Seidel, both orderings) or 40 n (optimal
 //!   SOR, whose M has Jordan blocks), as `tests/poisson.rs` checks them
 //!   against cos(pi h), cos^2(pi h) and Young's omega - 1;
-//! - multigrid: the error's factor per cycle over the last 6 of 14 cycles.
+//! - multigrid: the error's factor per cycle over the last 30 of 80
+//!   cycles. The power method settles slowly here (the cycle's largest
+//!   eigenvalues lie close together): V(2,1) with red-black smoothing reads
+//!   0.066 over cycles 8-14, 0.075 over 15-25 and 0.080-0.082 from 50 on,
+//!   at every n; fewer cycles would report a factor a long solve never sees.
 //!
 //! Relaxation runs up to n = 127 (2 n^2 sweeps of n^2 points grow as n^4:
 //! n = 255 would take 16 times as long as all smaller sizes together);
@@ -27,8 +31,8 @@ pub const RELAXATION_SIZES: [usize; 5] = [7, 15, 31, 63, 127];
 /// The sizes multigrid is measured at.
 pub const MULTIGRID_SIZES: [usize; 7] = [7, 15, 31, 63, 127, 255, 511];
 /// Cycles per multigrid measurement, and the last ones the factor is taken over.
-pub const CYCLES: usize = 14;
-pub const CYCLE_WINDOW: usize = 6;
+pub const CYCLES: usize = 80;
+pub const CYCLE_WINDOW: usize = 30;
 /// Relaxation sweeps per piece of work: about this many point updates.
 const CHUNK_POINTS: usize = 1 << 19;
 
@@ -188,7 +192,7 @@ impl Sliced for RateSweep {
             if METHODS[m].is_relaxation() {
                 n * n * n * n
             } else {
-                200.0 * n * n
+                15.0 * CYCLES as f64 * n * n
             }
         };
         let total: f64 = self.plan.iter().map(weight).sum();

@@ -189,7 +189,7 @@ pub fn paths(p: &PathsSweep) -> Vec<Panel> {
         out.push(Panel {
             id: "difference",
             title: format!(
-                "(L_h)⁻¹ f_h - (L⁻¹)_h f_h on n = {}: max {max:.1e}",
+                "(L_h)^-1 f_h - (L^-1)_h f_h on n = {}: max {max:.1e}",
                 inner.n
             ),
             frame: [0.55, 0.0, 1.0, 1.0],
