@@ -86,8 +86,25 @@ fn a_v_cycle_damps_smooth_and_oscillatory_error_alike_at_every_n() {
     }
 }
 
+/// The spectral radii on the Dirichlet square with spacing h (notes
+/// sec.4.2): Jacobi cos(pi h), Gauss-Seidel cos^2(pi h), optimal SOR
+/// omega - 1 with Young's omega = 2 / (1 + sin(pi h)).
+type Rho = fn(f64) -> f64;
+
+fn rho_jacobi(h: f64) -> f64 {
+    libm::cos(std::f64::consts::PI * h)
+}
+
+fn rho_gauss_seidel(h: f64) -> f64 {
+    rho_jacobi(h) * rho_jacobi(h)
+}
+
+fn rho_sor(h: f64) -> f64 {
+    2.0 / (1.0 + libm::sin(std::f64::consts::PI * h)) - 1.0
+}
+
 /// -ln rho of the theory, the notes and the measurement, per n.
-fn rates_of(s: &Series, kind: &str, rho: impl Fn(f64) -> f64) -> Vec<(f64, f64, f64)> {
+fn rates_of(s: &Series, kind: &str, rho: Rho) -> Vec<(f64, f64, f64)> {
     let ns = column(s, "n");
     let factors = column(s, &format!("{kind}_factor"));
     ns.iter()
@@ -102,19 +119,14 @@ fn the_rates_view_measures_the_iteration_matrix_theory_and_multigrid_stays_put()
     let r = run(&[("view", "rates")], 0);
     let s = series(&r, "rates");
     let pi = std::f64::consts::PI;
-    let cos = |h: f64| libm::cos(pi * h);
-    let cases: [(&str, Box<dyn Fn(f64) -> f64>, f64); 4] = [
-        ("jacobi", Box::new(cos), 0.02),
-        ("gauss_seidel", Box::new(|h| cos(h) * cos(h)), 0.02),
-        ("red_black", Box::new(|h| cos(h) * cos(h)), 0.02),
-        (
-            "sor",
-            Box::new(|h| 2.0 / (1.0 + libm::sin(pi * h)) - 1.0),
-            0.05,
-        ),
+    let cases: [(&str, Rho, f64); 4] = [
+        ("jacobi", rho_jacobi, 0.02),
+        ("gauss_seidel", rho_gauss_seidel, 0.02),
+        ("red_black", rho_gauss_seidel, 0.02),
+        ("sor", rho_sor, 0.05),
     ];
     for (kind, rho, tol) in &cases {
-        let rates = rates_of(&s, kind, rho);
+        let rates = rates_of(&s, kind, *rho);
         assert!(
             rates.iter().any(|r| r.0 >= 127.0),
             "{kind}: measured up to n = 127"
@@ -130,13 +142,13 @@ fn the_rates_view_measures_the_iteration_matrix_theory_and_multigrid_stays_put()
         let gap = |n: f64| {
             let h = 1.0 / (n + 1.0);
             let r_notes = -libm::log(1.0 - pi * pi / (notes * n * n));
-            let r_exact = -exact * libm::log(cos(h));
+            let r_exact = -exact * libm::log(rho_jacobi(h));
             (r_notes - r_exact).abs() / r_exact
         };
         assert!(gap(127.0) < gap(15.0) / 5.0, "{} {}", gap(127.0), gap(15.0));
     }
     // Relaxation's rate falls as 1/n^2: slope -2 in n to within 0.1.
-    let jacobi = rates_of(&s, "jacobi", cos);
+    let jacobi = rates_of(&s, "jacobi", rho_jacobi);
     let pts: Vec<(f64, f64)> = jacobi.iter().map(|r| (r.0, r.1)).collect();
     let slope = log_log_slope(&pts[1..]);
     assert!(

@@ -10,6 +10,7 @@
 
 mod cycle_figure;
 mod params;
+mod particle_readings;
 mod race_figure;
 mod rates_figure;
 mod readings;
@@ -123,8 +124,8 @@ impl Scene for Poisson {
             State::Race(r) => readings::race(r, &self.setup),
             State::Rates(r) => readings::rates(r, &self.setup),
             State::Paths(p) => readings::paths(p),
-            State::Tree(t) => readings::tree(t),
-            State::Cost(c) => readings::cost(c),
+            State::Tree(t) => particle_readings::tree(t),
+            State::Cost(c) => particle_readings::cost(c),
         }
     }
 

@@ -2,7 +2,7 @@
 //! target took whole, opened or summed directly, and the error against
 //! theta and p) and the cost view (time against N).
 
-use super::readings::{FIT_FROM, SUM_LABELS};
+use super::particle_readings::{FIT_FROM, SUM_LABELS};
 use super::states::Tree;
 use crate::fast_summation::accuracy::{ORDERS, THETAS};
 use crate::fast_summation::cost::{CostSweep, Crossover, SIZES};
