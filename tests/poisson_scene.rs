@@ -312,3 +312,62 @@ fn bad_input_is_named_or_corrected_and_said() {
         r.notes()
     );
 }
+
+/// `particle-lab ARGS`: its exit status and stdout (stderr on failure).
+fn cli(args: &[&str]) -> (Option<i32>, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_particle-lab"))
+        .args(args)
+        .output()
+        .expect("the CLI runs");
+    let text = if out.status.success() {
+        out.stdout
+    } else {
+        out.stderr
+    };
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&text).into_owned(),
+    )
+}
+
+#[test]
+fn the_cli_prints_the_residual_history_and_the_factor_next_to_the_theory() {
+    let args = [
+        "run",
+        "poisson",
+        "--set",
+        "solver=jacobi",
+        "--set",
+        "n=15",
+        "--steps",
+        "600",
+    ];
+    let (code, out) = cli(&args);
+    assert_eq!(code, Some(0), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    let rows = v["series"]["sweeps"]["rows"]
+        .as_array()
+        .expect("the history");
+    assert_eq!(rows.len(), 601, "k = 0..600");
+    let residual = |k: usize| rows[k][1].as_f64().unwrap();
+    // After 600 sweeps at n = 15 the measured factor is Jacobi's cos(pi h).
+    let o = &v["observables"];
+    let (factor, theory) = (
+        o["factor"].as_f64().unwrap(),
+        o["rho_theory"].as_f64().unwrap(),
+    );
+    assert!(
+        (factor - theory).abs() < 1e-3,
+        "factor {factor}, cos(pi h) {theory}"
+    );
+    // And the residual history falls at that factor over the last 100 sweeps.
+    let fall = residual(600) / residual(500);
+    let expected = libm::pow(theory, 100.0);
+    assert!(
+        (fall / expected - 1.0).abs() < 0.01,
+        "{fall} against {expected}"
+    );
+    let (code, err) = cli(&["run", "poisson", "--set", "solver=multigird"]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("solver") && err.contains("v_cycle"), "{err}");
+}
