@@ -211,7 +211,7 @@ fn link_problems(session: &Session) -> Vec<String> {
     if again.run.params.to_map() != session.run.params.to_map() {
         out.push(format!("the link {link} opens other parameters"));
     }
-    if req.steps != session.run.steps() {
+    if req.steps != session.steps_asked() {
         out.push(format!("the link {link} replays {} steps", req.steps));
     }
     out

@@ -72,6 +72,11 @@ impl Session {
         self.run.spec
     }
 
+    /// The steps taken and those still queued: what the state will be at.
+    pub fn steps_asked(&self) -> u64 {
+        self.run.steps() + self.replay.0
+    }
+
     /// True while a shared link's steps are still being replayed.
     pub fn replaying(&self) -> bool {
         self.replay.0 > 0
@@ -263,7 +268,7 @@ impl Session {
             .collect();
         let mut pairs: Vec<(&str, &str)> = vec![("scene", self.run.spec.name)];
         pairs.extend(values.iter().map(|(k, v)| (*k, v.as_str())));
-        let steps = (self.run.steps() + self.replay.0).to_string();
+        let steps = self.steps_asked().to_string();
         let speed = self.speed.to_string();
         pairs.push(("steps", &steps));
         pairs.push(("speed", &speed));

@@ -48,7 +48,7 @@ pub static PARAMS: [ParamSpec; 17] = [
         .help("The mesh solver stepped in the sweeps view (the race runs them all and draws this one bold)."),
     ParamSpec::choice("boundary", "domain", "dirichlet", &Domain::OPTIONS)
         .help("The Dirichlet square (u = 0 on the edges; the FFT solver is a sine transform there) or the periodic box."),
-    ParamSpec::integer("n", "unknowns per side n", "63", 7.0, 511.0)
+    ParamSpec::integer("n", "unknowns per side n", "63", 7.0, 512.0)
         .log()
         .help("Multigrid halves the mesh down to one unknown, so n is 2^k - 1 on the square and 2^k on the box (other values are moved to the nearest)."),
     ParamSpec::switch("optimal_omega", "SOR: optimal ω", Switch::On)
