@@ -122,35 +122,63 @@ pub fn frame<DB: DrawingBackend>(
         title.1.len() as f64 * p.line_height(title.0) + p.px(4.0)
     };
     let top = outer.y0 + m.pad + title_h;
+    if panel.mesh {
+        meshed_frame(p, panel, (outer, top), sizes, reserve, &m, title)
+    } else {
+        bare_frame(panel, (outer, top), reserve, &m, title)
+    }
+}
+
+/// A panel without axes (a colour bar beside a field, a text panel).
+fn bare_frame(
+    panel: &Panel,
+    (outer, top): (Rect, f64),
+    reserve: Reserve,
+    m: &Metrics,
+    title: (f64, Vec<String>),
+) -> Frame {
     let (mut x, mut y) = (
         sane(panel.x.min, panel.x.max),
         sane(panel.y.min, panel.y.max),
     );
-    if !panel.mesh {
-        // A colour bar's end labels are centred on the plot's top and bottom.
-        let inset = if panel.colorbar.is_some() {
-            0.5 * m.tick_line
-        } else {
-            0.0
-        };
-        let plot = Rect::new(
-            outer.x0 + m.pad,
-            top + inset,
-            outer.x1 - m.pad - reserve.right,
-            outer.y1 - m.pad - reserve.below - inset,
-        );
-        if panel.equal_aspect {
-            (x, y) = equalise(x, y, plot.width(), plot.height());
-        }
-        let to_px = Transform { plot, x, y };
-        return Frame {
-            to_px,
-            title,
-            x_ticks: Vec::new(),
-            y_ticks: Vec::new(),
-            axis_bottom: plot.y1 + inset,
-        };
+    // A colour bar's end labels are centred on the plot's top and bottom.
+    let inset = if panel.colorbar.is_some() {
+        0.5 * m.tick_line
+    } else {
+        0.0
+    };
+    let plot = Rect::new(
+        outer.x0 + m.pad,
+        top + inset,
+        outer.x1 - m.pad - reserve.right,
+        outer.y1 - m.pad - reserve.below - inset,
+    );
+    if panel.equal_aspect {
+        (x, y) = equalise(x, y, plot.width(), plot.height());
     }
+    Frame {
+        to_px: Transform { plot, x, y },
+        title,
+        x_ticks: Vec::new(),
+        y_ticks: Vec::new(),
+        axis_bottom: plot.y1 + inset,
+    }
+}
+
+/// A panel with axes: its margins from the measured tick labels.
+fn meshed_frame<DB: DrawingBackend>(
+    p: &Painter<DB>,
+    panel: &Panel,
+    (outer, top): (Rect, f64),
+    sizes: &Sizes,
+    reserve: Reserve,
+    m: &Metrics,
+    title: (f64, Vec<String>),
+) -> Frame {
+    let (mut x, mut y) = (
+        sane(panel.x.min, panel.x.max),
+        sane(panel.y.min, panel.y.max),
+    );
     // The top y label is centred on the plot's top edge: half of it sits above.
     let top = top + 0.5 * m.tick_line;
     let x_block = m.tick_len + m.tick_line + label_h(&panel.x, m.label_line, p.px(3.0));
@@ -163,7 +191,7 @@ pub fn frame<DB: DrawingBackend>(
     let mut right = outer.x1 - m.pad - reserve.right;
     let mut y_ticks = Vec::new();
     let mut x_ticks = Vec::new();
-    // Two rounds: the y labels' width sets the plot's width, which (with
+    // A few rounds: the y labels' width sets the plot's width, which (with
     // an equal aspect) sets the y range, which sets the y labels.
     for _ in 0..4 {
         if panel.equal_aspect {
@@ -330,6 +358,19 @@ pub fn draw_axes<DB: DrawingBackend>(
             false,
         )?;
     }
+    draw_y_ticks(p, panel, f, sizes)?;
+    draw_axis_labels(p, panel, f, sizes)
+}
+
+fn draw_y_ticks<DB: DrawingBackend>(
+    p: &mut Painter<DB>,
+    panel: &Panel,
+    f: &Frame,
+    sizes: &Sizes,
+) -> Drawn {
+    let r = f.to_px.plot;
+    let ink = RGBColor(90, 90, 90);
+    let (tick_len, color) = (p.px(4.0), BLACK.to_rgba());
     for t in &f.y_ticks {
         let (_, y) = f.to_px.map((f.to_px.x.0, t.value));
         let mark = vec![
@@ -350,6 +391,17 @@ pub fn draw_axes<DB: DrawingBackend>(
             false,
         )?;
     }
+    Ok(())
+}
+
+fn draw_axis_labels<DB: DrawingBackend>(
+    p: &mut Painter<DB>,
+    panel: &Panel,
+    f: &Frame,
+    sizes: &Sizes,
+) -> Drawn {
+    let r = f.to_px.plot;
+    let (tick_len, color) = (p.px(4.0), BLACK.to_rgba());
     if !panel.x.label.is_empty() {
         let at = (
             (r.x0 + r.x1) / 2.0,

@@ -48,97 +48,123 @@ pub fn build(
             max,
             scale,
             integer,
-        } => {
-            let label = el("label", "", spec.label);
-            attr(&label, "for", &id);
-            append(&row, &label);
-            let slider: HtmlInputElement = typed("input", "slider");
-            slider.set_type("range");
-            slider.set_id(&format!("{id}-slider"));
-            let (lo, hi, step) = slider_span(*min, *max, *scale, *integer);
-            slider.set_min(&lo.to_string());
-            slider.set_max(&hi.to_string());
-            slider.set_step(&step.to_string());
-            attr(&slider, "aria-label", &format!("{} slider", spec.label));
-            let number: HtmlInputElement = typed("input", "number");
-            number.set_type("text");
-            number.set_id(&id);
-            attr(&number, "inputmode", "decimal");
-            attr(&number, "aria-describedby", &format!("{id}-help"));
-            append(&row, &slider);
-            append(&row, &number);
-            append(&row, &el("span", "unit", spec.unit));
-            let (s, n, f) = (slider.clone(), spec, changed.clone());
-            on(&slider, "input", move |_| {
-                f(n.name, slider_to_value(n, s.value_as_number()).to_string())
-            });
-            let (num, f) = (number.clone(), changed.clone());
-            on(&number, "change", move |_| f(spec.name, num.value()));
-            Control::Range {
-                row: row.clone(),
-                spec,
-                slider,
-                number,
-            }
-        }
-        Kind::Choice { options } => {
-            let label = el("label", "", spec.label);
-            attr(&label, "for", &id);
-            append(&row, &label);
-            let select: HtmlSelectElement = typed("select", "");
-            select.set_id(&id);
-            for (name, text) in options.iter() {
-                let o = el("option", "", text);
-                attr(&o, "value", name);
-                append(&select, &o);
-            }
-            append(&row, &select);
-            let (s, f) = (select.clone(), changed.clone());
-            on(&select, "change", move |_| f(spec.name, s.value()));
-            Control::Choice {
-                row: row.clone(),
-                select,
-            }
-        }
-        Kind::Set { options } => {
-            let group = el("fieldset", "set", "");
-            append(&group, &el("legend", "", spec.label));
-            let mut boxes = Vec::new();
-            for (name, text) in options.iter() {
-                let item = el("label", "check", "");
-                let b: HtmlInputElement = typed("input", "");
-                b.set_type("checkbox");
-                b.set_value(name);
-                attr(&b, "data-option", name);
-                append(&item, &b);
-                append(&item, &el("span", "", text));
-                append(&group, &item);
-                boxes.push((*name, b));
-            }
-            for (_, b) in &boxes {
-                let all: Vec<HtmlInputElement> = boxes.iter().map(|(_, b)| b.clone()).collect();
-                let f = changed.clone();
-                on(b, "change", move |_| {
-                    let chosen: Vec<String> = all
-                        .iter()
-                        .filter(|b| b.checked())
-                        .map(|b| b.value())
-                        .collect();
-                    f(spec.name, chosen.join(","));
-                });
-            }
-            append(&row, &group);
-            Control::Set {
-                row: row.clone(),
-                boxes,
-            }
-        }
+        } => range(&row, &id, spec, (*min, *max, *scale, *integer), changed),
+        Kind::Choice { options } => choice(&row, &id, spec, options, changed),
+        Kind::Set { options } => set(&row, spec, options, changed),
     };
     let help = el("p", "help", spec.help);
     attr(&help, "id", &format!("{id}-help"));
     append(&row, &help);
     append(parent, &row);
     control
+}
+
+/// A number: a slider and an editable text box (with its unit).
+fn range(
+    row: &Element,
+    id: &str,
+    spec: &'static ParamSpec,
+    (min, max, scale, integer): (f64, f64, Scale, bool),
+    changed: impl Fn(&str, String) + Clone + 'static,
+) -> Control {
+    let label = el("label", "", spec.label);
+    attr(&label, "for", id);
+    append(row, &label);
+    let slider: HtmlInputElement = typed("input", "slider");
+    slider.set_type("range");
+    slider.set_id(&format!("{id}-slider"));
+    let (lo, hi, step) = slider_span(min, max, scale, integer);
+    slider.set_min(&lo.to_string());
+    slider.set_max(&hi.to_string());
+    slider.set_step(&step.to_string());
+    attr(&slider, "aria-label", &format!("{} slider", spec.label));
+    let number: HtmlInputElement = typed("input", "number");
+    number.set_type("text");
+    number.set_id(id);
+    attr(&number, "inputmode", "decimal");
+    attr(&number, "aria-describedby", &format!("{id}-help"));
+    append(row, &slider);
+    append(row, &number);
+    append(row, &el("span", "unit", spec.unit));
+    let (s, n, f) = (slider.clone(), spec, changed.clone());
+    on(&slider, "input", move |_| {
+        f(n.name, slider_to_value(n, s.value_as_number()).to_string())
+    });
+    let (num, f) = (number.clone(), changed.clone());
+    on(&number, "change", move |_| f(spec.name, num.value()));
+    Control::Range {
+        row: row.clone(),
+        spec,
+        slider,
+        number,
+    }
+}
+
+/// One option among several: a select.
+fn choice(
+    row: &Element,
+    id: &str,
+    spec: &'static ParamSpec,
+    options: &'static [(&'static str, &'static str)],
+    changed: impl Fn(&str, String) + Clone + 'static,
+) -> Control {
+    let label = el("label", "", spec.label);
+    attr(&label, "for", id);
+    append(row, &label);
+    let select: HtmlSelectElement = typed("select", "");
+    select.set_id(id);
+    for (name, text) in options.iter() {
+        let o = el("option", "", text);
+        attr(&o, "value", name);
+        append(&select, &o);
+    }
+    append(row, &select);
+    let (s, f) = (select.clone(), changed.clone());
+    on(&select, "change", move |_| f(spec.name, s.value()));
+    Control::Choice {
+        row: row.clone(),
+        select,
+    }
+}
+
+/// Any subset of options: a group of check boxes.
+fn set(
+    row: &Element,
+    spec: &'static ParamSpec,
+    options: &'static [(&'static str, &'static str)],
+    changed: impl Fn(&str, String) + Clone + 'static,
+) -> Control {
+    let group = el("fieldset", "set", "");
+    append(&group, &el("legend", "", spec.label));
+    let mut boxes = Vec::new();
+    for (name, text) in options.iter() {
+        let item = el("label", "check", "");
+        let b: HtmlInputElement = typed("input", "");
+        b.set_type("checkbox");
+        b.set_value(name);
+        attr(&b, "data-option", name);
+        append(&item, &b);
+        append(&item, &el("span", "", text));
+        append(&group, &item);
+        boxes.push((*name, b));
+    }
+    for (_, b) in &boxes {
+        let all: Vec<HtmlInputElement> = boxes.iter().map(|(_, b)| b.clone()).collect();
+        let f = changed.clone();
+        on(b, "change", move |_| {
+            let chosen: Vec<String> = all
+                .iter()
+                .filter(|b| b.checked())
+                .map(|b| b.value())
+                .collect();
+            f(spec.name, chosen.join(","));
+        });
+    }
+    append(row, &group);
+    Control::Set {
+        row: row.clone(),
+        boxes,
+    }
 }
 
 impl Control {
