@@ -15,6 +15,7 @@ pub mod pair_list;
 pub mod potential;
 pub mod real;
 pub mod rng;
+pub mod stiffness;
 pub mod system;
 pub mod thermo;
 

@@ -3,10 +3,12 @@
 //! orbits with close perihelion passes (exact by Kepler's equation), a
 //! Lennard-Jones dimer at high energy (steep repulsion), a damped
 //! oscillator (velocity-dependent force), and a stiff damped two-mass system
-//! (exact by its normal modes).
+//! (exact by its normal modes). [`linearise`] takes any of them apart at a
+//! state: the Jacobian whose eigenvalues times dt each scheme's region must hold.
 
 mod damped;
 mod kepler;
+pub mod linearise;
 mod lj_dimer;
 mod oscillator;
 mod pendulum;
@@ -14,6 +16,7 @@ mod stiff;
 
 pub use damped::{damped_mode, damped_rates, DampedOscillator};
 pub use kepler::Kepler;
+pub use linearise::{linearise, Linearisation};
 pub use lj_dimer::LjDimer;
 pub use oscillator::Oscillator;
 pub use pendulum::Pendulum;

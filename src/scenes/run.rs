@@ -1,7 +1,7 @@
 //! A scene being run: the step counter, the divergence state, and the report
 //! in the JSON/CSV shape of the CLI contract (README.md, "Command line").
 
-use super::{Observable, Params, Reading, Scene, SceneSpec, Series};
+use super::{Link, Observable, Params, Reading, Scene, SceneSpec, Series};
 use crate::render::Figure;
 use serde_json::{json, Map, Value as Json};
 
@@ -167,6 +167,11 @@ impl Run {
         self.scene.still()
     }
 
+    /// Links to other scenes in a state this run computed.
+    pub fn links(&self) -> Vec<Link> {
+        self.scene.links()
+    }
+
     /// "diverged at step k: reason", or None while the run is fine.
     pub fn divergence_message(&self) -> Option<String> {
         match &self.status {
@@ -191,6 +196,7 @@ impl Run {
             status: self.status.clone(),
             observables: self.observables(),
             series: self.series(),
+            links: self.links(),
             notes,
         }
     }
@@ -204,6 +210,7 @@ pub struct Report {
     pub status: Status,
     pub observables: Vec<Observable>,
     pub series: Vec<Series>,
+    pub links: Vec<Link>,
     pub notes: Vec<String>,
 }
 
@@ -255,6 +262,18 @@ impl Report {
                 )
             })
             .collect();
+        let links: Vec<Json> = self
+            .links
+            .iter()
+            .map(|l| {
+                let params: Map<String, Json> = l
+                    .params
+                    .iter()
+                    .map(|(k, v)| (k.to_string(), json!(v)))
+                    .collect();
+                json!({ "name": l.name, "label": l.label, "scene": l.scene, "params": params })
+            })
+            .collect();
         let (status, at, reason) = match &self.status {
             Status::Ok => ("ok", Json::Null, Json::Null),
             Status::Diverged { step, reason } => ("diverged", json!(step), json!(reason)),
@@ -270,6 +289,7 @@ impl Report {
             "missing": missing,
             "units": units,
             "series": series,
+            "links": links,
             "notes": self.notes,
         })
     }

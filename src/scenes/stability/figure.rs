@@ -1,9 +1,10 @@
 //! The stability scene's figure: the z-plane with the regions, the model
 //! problem's trajectory, and the eigenvalues of the oscillator's G.
 
-use super::{geometry, Stability};
+use super::Stability;
 use crate::numerics::Complex;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::stability::geometry;
 use crate::stability::locus::Branch;
 use crate::stability::oscillator::{eigenvalues, leapfrog_amplification_matrix, spectral_radius};
 use crate::stability::region::Window;

@@ -3,13 +3,13 @@
 //! (notes ch.1 sec.5).
 
 mod figure;
-mod geometry;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::catalogue::options;
 use crate::numerics::Complex;
 use crate::render::Figure;
 use crate::stability::axes::extent_along;
+use crate::stability::geometry;
 use crate::stability::model_problem::{exact, Trajectory};
 use crate::stability::oscillator::{
     eigenvalues, frequency_ratio, leapfrog_amplification_matrix, spectral_radius,
