@@ -11,8 +11,10 @@
 //! `Split` trait, so it is differenced.
 
 use crate::integrators::Problem;
+use crate::integrators::Scheme;
 use crate::numerics::Complex;
-use crate::stability::overlay::first_order_eigenvalues;
+use crate::stability::characteristic;
+use crate::stability::overlay::{first_order_eigenvalues, Overlay};
 use crate::stability::verlet::SecondOrder;
 
 #[derive(Clone, Debug, PartialEq)]
@@ -108,6 +110,63 @@ impl Linearisation {
     /// The eigenvalues of J = [[0, I], [A, B]].
     pub fn eigenvalues(&self) -> Result<Vec<Complex>, String> {
         first_order_eigenvalues(&self.second_order())
+    }
+
+    /// The system's z = lambda dt on the region of `scheme` (r-RESPA with
+    /// `substeps`): its own region for a scheme of first-order form, the
+    /// step matrix for the Verlet family.
+    pub fn overlay(&self, scheme: Scheme, dt: f64, substeps: u32) -> Result<Overlay, String> {
+        if characteristic(scheme).is_none() {
+            return Overlay::verlet(scheme, &self.second_order(), dt, substeps);
+        }
+        let zs: Vec<Complex> = self
+            .eigenvalues()?
+            .into_iter()
+            .map(|l| l.scale(dt))
+            .collect();
+        Overlay::first_order(scheme, &zs)
+    }
+}
+
+/// A scheme's overlay along a run: recomputed at each state, but kept
+/// while the linearisation and dt do not change (a linear problem's
+/// Jacobian is the same at every state, so its overlay is found once).
+pub struct Watch {
+    pub scheme: Scheme,
+    substeps: u32,
+    last: Option<(Linearisation, f64)>,
+    pub now: Result<Overlay, String>,
+}
+
+impl Watch {
+    pub fn new(scheme: Scheme, substeps: u32) -> Self {
+        Watch {
+            scheme,
+            substeps,
+            last: None,
+            now: Err("not looked at yet".into()),
+        }
+    }
+
+    /// The overlay at (x, v, t) with step dt; a state that is no longer
+    /// finite has none.
+    pub fn at(
+        &mut self,
+        p: &dyn Problem,
+        (x, v, t): (&[f64], &[f64], f64),
+        dt: f64,
+    ) -> &Result<Overlay, String> {
+        if x.iter().chain(v).any(|y| !y.is_finite()) {
+            self.last = None;
+            self.now = Err("none: the state is no longer finite".into());
+            return &self.now;
+        }
+        let l = linearise(p, x, v, t);
+        if self.last.as_ref() != Some(&(l.clone(), dt)) {
+            self.now = l.overlay(self.scheme, dt, self.substeps);
+            self.last = Some((l, dt));
+        }
+        &self.now
     }
 }
 

@@ -80,9 +80,47 @@ pub fn region(s: Scheme, cp: &CharPoly, w: Window) -> Arc<Vec<Window>> {
 pub fn edge(s: Scheme, cp: &CharPoly, direction: Complex) -> Option<f64> {
     type Key = (Scheme, [u64; 2]);
     static CACHE: OnceLock<Mutex<HashMap<Key, Option<f64>>>> = OnceLock::new();
+    // Directions a hair apart (an eigenvalue on the imaginary axis with a
+    // rounding-level real part) share one entry: the unit vector is
+    // rounded to 2^-32, which puts such a point on the axis itself.
     let unit = direction.scale(1.0 / direction.abs());
+    let q = |x: f64| libm::round(x * 4294967296.0) / 4294967296.0;
+    let unit = Complex::new(q(unit.re), q(unit.im));
+    let unit = unit.scale(1.0 / unit.abs());
     let key = (s, [unit.re, unit.im].map(f64::to_bits));
     cached(&CACHE, key, || {
         extent_along(cp, &of(s, cp).locus, unit, REACH)
     })
+}
+
+/// The z-plane window that holds every region's interesting part.
+pub const HOME: Window = Window {
+    x0: -4.5,
+    x1: 1.5,
+    y0: -3.2,
+    y1: 3.2,
+};
+
+/// HOME, doubled until it holds every finite z of `points` (at most 8
+/// times), so a point is never off the plot and the windows repeat, which
+/// keeps the region cache warm.
+pub fn window_holding(points: &[Complex]) -> Window {
+    let mut w = HOME;
+    let inside = |w: &Window, z: &Complex| {
+        !z.re.is_finite()
+            || !z.im.is_finite()
+            || (z.re > w.x0 && z.re < w.x1 && z.im > w.y0 && z.im < w.y1)
+    };
+    for _ in 0..8 {
+        if points.iter().all(|z| inside(&w, z)) {
+            break;
+        }
+        w = Window {
+            x0: w.x0 * 2.0,
+            x1: w.x1 * 2.0,
+            y0: w.y0 * 2.0,
+            y1: w.y1 * 2.0,
+        };
+    }
+    w
 }

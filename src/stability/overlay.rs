@@ -127,13 +127,20 @@ impl Overlay {
                 .any(|q| q.growing && (q.z + p.z).abs() <= 1e-9 * p.z.abs())
         };
         let limiting = stiffest(&points, |p| !mirrored(p));
-        let guess = omega(sys)?.map_or(1.0, |w| 2.0 / (w * dt));
-        let headroom = match limiting {
-            None => Headroom::Nothing,
-            Some(_) => match edge_multiple(scheme, sys, (dt, substeps), guess, REACH_MULTIPLE)? {
-                Some(k) => Headroom::Multiple(k),
-                None => Headroom::Unlimited,
-            },
+        let omega = omega(sys)?;
+        let headroom = match (limiting, closed_form(scheme, sys, substeps), omega) {
+            (None, _, _) => Headroom::Nothing,
+            // Without velocity forces every mode obeys eq. 22: Omega dt <= 2
+            // (r-RESPA without a split is M velocity Verlet steps of dt/M).
+            (Some(_), Some(m), Some(w)) => Headroom::Multiple(2.0 * m / (w * dt)),
+            (Some(_), Some(_), None) => Headroom::Unlimited,
+            (Some(_), None, _) => {
+                let guess = omega.map_or(1.0, |w| 2.0 / (w * dt));
+                match edge_multiple(scheme, sys, (dt, substeps), guess, REACH_MULTIPLE)? {
+                    Some(k) => Headroom::Multiple(k),
+                    None => Headroom::Unlimited,
+                }
+            }
         };
         Ok(Overlay {
             scheme,
@@ -144,14 +151,16 @@ impl Overlay {
         })
     }
 
-    /// 1 - |z| / |z_edge| of the limiting point: 1 at z = 0, 0 on the
-    /// boundary, negative outside (1 if the region holds its whole ray);
-    /// None when there is no such number, with why.
+    /// The margin: |z_edge| - |z| of the limiting point, its signed
+    /// distance to the region's boundary along its own ray (positive
+    /// inside, 0 on the boundary, negative outside; -|z| where the region
+    /// meets the ray only at 0). None when there is no such number, with why.
     pub fn margin(&self) -> Result<f64, &'static str> {
+        let z = self.limiting.map_or(0.0, |k| self.points[k].z.abs());
         match self.headroom {
-            Headroom::Multiple(k) => Ok(1.0 - 1.0 / k),
-            Headroom::Unlimited => Ok(1.0),
-            Headroom::Never => Err(NEVER),
+            Headroom::Multiple(k) => Ok(z * (k - 1.0)),
+            Headroom::Never => Ok(-z),
+            Headroom::Unlimited => Err(UNLIMITED),
             Headroom::Nothing => Err(NOTHING),
         }
     }
@@ -191,10 +200,24 @@ impl Overlay {
 }
 
 /// Why a margin is missing.
-pub const NEVER: &str =
-    "outside for every dt > 0: the region meets this mode's direction only at z = 0";
+pub const UNLIMITED: &str =
+    "unbounded: the region holds the stiffest mode's whole ray (looked at up to |z| = 1000)";
 pub const NOTHING: &str =
     "none: every mode grows in the exact flow here (a saddle of the potential), so no step limit applies";
+
+/// The steps per dt of a Verlet-family scheme whose limit is eq. 22's
+/// Omega (dt / m) <= 2 on `sys`: 1, or r-RESPA's substeps without a split;
+/// None where the step matrix must be asked (velocity forces, a split).
+fn closed_form(scheme: Scheme, sys: &SecondOrder, substeps: u32) -> Option<f64> {
+    if sys.b.iter().any(|b| *b != 0.0) {
+        return None;
+    }
+    match (scheme, sys.fast) {
+        (Scheme::Respa, None) => Some(substeps.max(1) as f64),
+        (Scheme::Respa, Some(_)) => None,
+        _ => Some(1.0),
+    }
+}
 
 /// The point of largest |z| among those the flow does not amplify and
 /// `counts` admits (zero points are no mode).
@@ -231,7 +254,7 @@ mod tests {
         // z = -1: inside, edge at -2, margin 1/2.
         let o = Overlay::first_order(Scheme::ExplicitEuler, &[Complex::real(-1.0)]).unwrap();
         assert!(o.points[0].inside);
-        assert!((o.margin().unwrap() - 0.5).abs() < 1e-9);
+        assert!((o.margin().unwrap() - 1.0).abs() < 1e-9);
         // +-0.1 i: the region touches the imaginary axis only at 0.
         let o = Overlay::first_order(
             Scheme::ExplicitEuler,
@@ -240,13 +263,14 @@ mod tests {
         .unwrap();
         assert_eq!(o.headroom, Headroom::Never);
         assert_eq!(o.outside, 2);
+        assert!((o.margin().unwrap() + 0.1).abs() < 1e-15);
         // Implicit Euler holds the whole negative axis; a growing point does not count.
         let o = Overlay::first_order(
             Scheme::ImplicitEuler,
             &[Complex::real(-50.0), Complex::real(3.0)],
         )
         .unwrap();
-        assert_eq!((o.margin(), o.limiting), (Ok(1.0), Some(0)));
+        assert_eq!((o.margin(), o.limiting), (Err(UNLIMITED), Some(0)));
         assert!(o.points[1].growing);
     }
 

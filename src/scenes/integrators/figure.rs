@@ -1,7 +1,7 @@
 //! The integrators scene's figure: the overview's four panels here, the
 //! sweeps' panels in `sweep_figure`.
 
-use super::{sweep_figure, Integrators, View};
+use super::{region_figure, sweep_figure, Integrators, View};
 use crate::experiments::sweep::REVERSAL_STEPS;
 use crate::render::range::{decades, padded};
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
@@ -17,7 +17,12 @@ pub fn build(s: &Integrators) -> Figure {
     let panels = match s.view {
         View::Convergence => sweep_figure::convergence(s),
         View::WorkPrecision => sweep_figure::work_precision(s),
-        View::Overview => vec![portrait(s), energy(s), area(s), reversal(s)],
+        View::Overview => vec![portrait(s, QUADRANTS[0]), energy(s), area(s), reversal(s)],
+        View::Stability => vec![
+            region_figure::z_plane(s),
+            region_figure::margin(s),
+            portrait(s, [0.55, 0.5, 1.0, 1.0]),
+        ],
     };
     Figure { panels }
 }
@@ -42,11 +47,12 @@ pub fn hint(x: (f64, f64), y: (f64, f64), text: &str) -> Item {
 }
 
 /// The time axis: up to now, and at least one period of the problem.
-fn time_axis(s: &Integrators) -> (f64, f64) {
+pub fn time_axis(s: &Integrators) -> (f64, f64) {
     (0.0, s.t().max(s.problem().period()))
 }
 
-fn portrait(s: &Integrators) -> Panel {
+/// The phase portrait in `frame`.
+pub fn portrait(s: &Integrators, frame: [f64; 4]) -> Panel {
     let p = s.problem();
     let (xl, yl) = p.portrait_axes();
     let mut items = Vec::new();
@@ -88,7 +94,7 @@ fn portrait(s: &Integrators) -> Panel {
     Panel {
         id: "portrait",
         title: format!("phase portrait, t = {:.3}", s.t()),
-        frame: QUADRANTS[0],
+        frame,
         x: Axis::linear(xl, x.0, x.1),
         y: Axis::linear(yl, y.0, y.1),
         equal_aspect: p.portrait_axes() == ("x", "y"),

@@ -6,6 +6,7 @@
 
 mod figure;
 mod readings;
+mod region_figure;
 mod samples;
 mod sweep_figure;
 mod tracks;
@@ -39,6 +40,7 @@ choice_enum! {
         Overview = ("overview", "portrait, energy, area, reversibility"),
         Convergence = ("convergence", "error against dt"),
         WorkPrecision = ("work-precision", "error against work"),
+        Stability = ("stability", "z = λδt on each scheme's region"),
     }
 }
 
@@ -57,7 +59,7 @@ static PARAMS: [ParamSpec; 11] = [
         .help("What is integrated, and what makes it hard."),
     ParamSpec::choice("view", "view", "overview", &View::OPTIONS)
         .help("Which measurements are drawn."),
-    ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 1.0)
+    ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 3.0)
         .log()
         .unit("time")
         .help("The step every scheme takes; steps per frame set the speed."),
@@ -146,7 +148,7 @@ impl Integrators {
         let dt = p.number("dt");
         let substeps = p.number("substeps") as u32;
         let kind = match view {
-            View::Overview => Kind::Reversibility,
+            View::Overview | View::Stability => Kind::Reversibility,
             View::Convergence => Kind::Convergence,
             View::WorkPrecision => Kind::WorkPrecision,
         };
@@ -192,13 +194,19 @@ impl Integrators {
 
     fn sample(&mut self) {
         let t = self.t();
-        let rows: Vec<[f64; 4]> = self
+        let rows: Vec<[f64; 5]> = self
             .tracks
             .iter()
             .map(|tr| {
                 let (_, x, v) = tr.integrator.state();
                 let (px, py) = self.problem().portrait(x, v);
-                [self.energy_error(t, x, v), px, py, tr.area_ratio()]
+                [
+                    self.energy_error(t, x, v),
+                    px,
+                    py,
+                    tr.area_ratio(),
+                    tr.margin(),
+                ]
             })
             .collect();
         self.samples.push(self.steps, t, rows);
@@ -228,7 +236,7 @@ impl Scene for Integrators {
 
     fn work_label(&self) -> &'static str {
         match self.view {
-            View::Overview => "running the reversibility sweep",
+            View::Overview | View::Stability => "running the reversibility sweep",
             View::Convergence => "computing errors against dt",
             View::WorkPrecision => "timing runs for error against work",
         }
@@ -286,7 +294,7 @@ impl Scene for Integrators {
         if !self.tracks.iter().any(|t| t.scheme == Scheme::Respa) {
             out.push(("substeps", "only r-RESPA takes substeps"));
         }
-        if self.view == View::Overview {
+        if matches!(self.view, View::Overview | View::Stability) {
             out.push((
                 "t_final",
                 "only the convergence and work-precision sweeps use it",
@@ -298,7 +306,7 @@ impl Scene for Integrators {
     }
 
     fn still(&self) -> Option<&'static str> {
-        (self.view != View::Overview).then_some(
+        matches!(self.view, View::Convergence | View::WorkPrecision).then_some(
             "this view shows sweeps over dt, computed in the background; stepping does not change them (the overview view shows the runs)",
         )
     }

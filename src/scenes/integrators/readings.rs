@@ -1,5 +1,6 @@
 //! The integrators scene's readouts and its sweep tables.
 
+use super::tracks::Track;
 use super::{Integrators, View};
 use crate::experiments::distance;
 use crate::experiments::sweep::{Kind, Sweep, REVERSAL_STEPS};
@@ -51,6 +52,7 @@ pub fn all(s: &Integrators) -> Vec<Observable> {
             info.storage,
             "words per dof",
         ));
+        out.extend(stability(tr, s.dt));
         if s.view == View::Convergence {
             out.extend(fitted(&s.sweep, i, tr.scheme, l));
         }
@@ -62,6 +64,52 @@ pub fn all(s: &Integrators) -> Vec<Observable> {
     ));
     out
 }
+
+/// Where the track's z = lambda dt sits on its scheme's region: the
+/// margin (signed distance of the stiffest z to the boundary along its
+/// ray), |z| and the largest stable dt at this state.
+fn stability(tr: &Track, dt: f64) -> Vec<Observable> {
+    let (n, l) = (tr.scheme.name(), tr.scheme.label());
+    let (margin, z, edge_dt) = match tr.overlay() {
+        Ok(o) => {
+            let z = o.limiting.map(|k| o.points[k].z.abs());
+            let margin = o.margin().map_err(String::from);
+            let edge = o
+                .edge_dt(dt)
+                .ok_or_else(|| margin.clone().err().unwrap_or_default());
+            (margin, z.ok_or_else(|| NO_MODE.to_string()), edge)
+        }
+        Err(why) => (
+            Err(why.to_string()),
+            Err(why.to_string()),
+            Err(why.to_string()),
+        ),
+    };
+    let reading = |r: Result<f64, String>, unit| match r {
+        Ok(v) => Reading::number(v, unit),
+        Err(why) => Reading::Missing(why),
+    };
+    vec![
+        Observable::new(
+            format!("margin_{n}"),
+            format!("{l}: margin |z_edge| - |z|"),
+            reading(margin, ""),
+        ),
+        Observable::new(
+            format!("z_abs_{n}"),
+            format!("{l}: stiffest |z| = |λ|δt"),
+            reading(z, ""),
+        ),
+        Observable::new(
+            format!("edge_dt_{n}"),
+            format!("{l}: largest stable δt at this state"),
+            reading(edge_dt, "time"),
+        ),
+    ]
+}
+
+/// Why a track has no stiffest z.
+const NO_MODE: &str = "none: every mode grows in the exact flow here";
 
 /// The orders fitted to a track's global and local errors, or why not.
 fn fitted(sweep: &Sweep, track: usize, scheme: Scheme, l: &str) -> Vec<Observable> {

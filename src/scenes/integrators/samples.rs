@@ -9,8 +9,8 @@ const KEEP: usize = 4096;
 
 pub struct Samples {
     stride: u64,
-    /// (t, per track [energy error, portrait x, portrait y, area ratio]).
-    pub rows: Vec<(f64, Vec<[f64; 4]>)>,
+    /// (t, per track [energy error, portrait x, portrait y, area ratio, margin]).
+    pub rows: Vec<(f64, Vec<[f64; 5]>)>,
 }
 
 impl Samples {
@@ -21,7 +21,7 @@ impl Samples {
         }
     }
 
-    pub fn push(&mut self, step: u64, t: f64, row: Vec<[f64; 4]>) {
+    pub fn push(&mut self, step: u64, t: f64, row: Vec<[f64; 5]>) {
         if !step.is_multiple_of(self.stride) {
             return;
         }
@@ -58,6 +58,7 @@ impl Samples {
             table("energy", &[(0, "energy_error")]),
             table("portrait", &[(1, "px"), (2, "py")]),
             table("area", &[(3, "area_ratio")]),
+            table("margin", &[(4, "margin")]),
         ]
     }
 }

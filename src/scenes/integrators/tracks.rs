@@ -5,7 +5,9 @@
 use crate::experiments::limits::explain_instability;
 use crate::experiments::PhaseLoop;
 use crate::integrators::{Counted, Integrator, Scheme, StepError};
+use crate::problems::linearise::Watch;
 use crate::problems::TestProblem;
+use crate::stability::overlay::Overlay;
 
 /// Members of the loop of initial conditions carried for the area view.
 const LOOP_POINTS: usize = 64;
@@ -24,6 +26,8 @@ pub struct Track {
     pub integrator: Box<dyn Integrator>,
     pub area: Option<PhaseLoop>,
     pub forces: u64,
+    /// The running system's z = lambda dt on this scheme's region.
+    pub watch: Watch,
 }
 
 impl Track {
@@ -49,12 +53,29 @@ impl Track {
         let area = with_area
             .then(|| PhaseLoop::new(p, &make, dt, LOOP_POINTS, LOOP_RADIUS * size).ok())
             .flatten();
+        let mut watch = Watch::new(scheme, substeps);
+        watch.at(p, (&x0, &v0, 0.0), dt);
         Track {
             scheme,
             integrator,
             area,
             forces: 0,
+            watch,
         }
+    }
+
+    /// The overlay at the current state, or why there is none.
+    pub fn overlay(&self) -> Result<&Overlay, &str> {
+        self.watch.now.as_ref().map_err(String::as_str)
+    }
+
+    /// The margin now: the stiffest z's signed distance to the boundary
+    /// along its ray (NaN where it has none).
+    pub fn margin(&self) -> f64 {
+        self.overlay()
+            .ok()
+            .and_then(|o| o.margin().ok())
+            .unwrap_or(f64::NAN)
     }
 
     /// The area of the loop now over at the start; NaN without a loop.
@@ -73,7 +94,8 @@ impl Track {
                 self.area = None;
             }
         }
-        let (_, x, v) = self.integrator.state();
+        let (t_now, x, v) = self.integrator.state();
+        self.watch.at(p, (x, v, t_now), dt);
         let size = x.iter().chain(v).fold(0.0_f64, |m, y| m.max(y.abs()));
         let label = self.scheme.label();
         let why = match result {

@@ -9,39 +9,13 @@ use crate::stability::locus::Branch;
 use crate::stability::oscillator::{eigenvalues, leapfrog_amplification_matrix, spectral_radius};
 use crate::stability::region::Window;
 
-/// The z-plane window that holds every region's interesting part.
-const HOME: Window = Window {
-    x0: -4.5,
-    x1: 1.5,
-    y0: -3.2,
-    y1: 3.2,
-};
-
 pub fn build(s: &Stability) -> Figure {
     Figure {
         panels: vec![z_plane(s), trajectory(s), oscillator(s)],
     }
 }
 
-/// HOME, doubled until it holds z (so that the point is never off the plot,
-/// and the windows repeat, which keeps the region cache warm).
-fn window_for(z: Complex) -> Window {
-    let mut w = HOME;
-    for _ in 0..8 {
-        if z.re > w.x0 && z.re < w.x1 && z.im > w.y0 && z.im < w.y1 {
-            break;
-        }
-        w = Window {
-            x0: w.x0 * 2.0,
-            x1: w.x1 * 2.0,
-            y0: w.y0 * 2.0,
-            y1: w.y1 * 2.0,
-        };
-    }
-    w
-}
-
-fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
+pub fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
     b.iter()
         .map(|p| p.map_or((f64::NAN, f64::NAN), |(_, z)| (z.re, z.im)))
         .collect()
@@ -49,7 +23,7 @@ fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
 
 fn z_plane(s: &Stability) -> Panel {
     let z = s.z();
-    let w = window_for(z);
+    let w = geometry::window_holding(&[z]);
     let mut items = Vec::new();
     for (i, t) in s.tracks.iter().enumerate() {
         let runs = geometry::region(t.scheme, &t.cp, w);
@@ -101,7 +75,7 @@ fn z_plane(s: &Stability) -> Panel {
     }
 }
 
-fn axis_cross(w: Window) -> Item {
+pub fn axis_cross(w: Window) -> Item {
     Item::Line {
         points: vec![
             (w.x0 * 4.0, 0.0),

@@ -2,7 +2,7 @@
 //! model problem's trajectory, and the oscillator's amplification matrix
 //! (notes ch.1 sec.5).
 
-mod figure;
+pub(crate) mod figure;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::catalogue::options;
