@@ -273,6 +273,8 @@ pub trait Trajectory {
     /// The raw bits of the state, to prove two runs identical.
     fn bits(&self) -> Vec<u64>;
     fn boxed_clone(&self) -> Box<dyn Trajectory>;
+    /// Omega of the notes' Omega dt <= 2, estimated at the closest pair.
+    fn stiffness(&self) -> Option<super::stiffness::Stiffness>;
 }
 
 impl<T: Real> Trajectory for Nve<T> {
@@ -322,5 +324,10 @@ impl<T: Real> Trajectory for Nve<T> {
     }
     fn boxed_clone(&self) -> Box<dyn Trajectory> {
         Box::new(self.clone())
+    }
+    /// At the last force evaluation's closest pair: the current positions
+    /// for the Verlet forms, RK4's last stage (a step's width off) for RK4.
+    fn stiffness(&self) -> Option<super::stiffness::Stiffness> {
+        super::stiffness::of_nve(self)
     }
 }

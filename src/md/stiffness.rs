@@ -8,6 +8,7 @@
 //! largest eigenvalue of the whole Hessian; for an isolated pair it is
 //! 2 u''(r) (the relative coordinate's reduced mass is 1/2).
 
+use super::dynamics::LjProblem;
 use super::geometry::Geometry;
 use super::nve::Nve;
 use super::pair_list::PairList;
@@ -110,6 +111,13 @@ pub fn of_nve<T: Real>(md: &Nve<T>) -> Option<Stiffness> {
     let (i, j, r2) = md.last.closest?;
     let x: Vec<f64> = md.x.iter().map(|u| u.wide()).collect();
     at_closest(&md.geometry, &md.lj, &x, (i, j, libm::sqrt(r2)))
+}
+
+/// The estimate for atoms stepped as an integrator `Problem`, at the
+/// closest pair of its last force evaluation, positions `x`.
+pub fn of_problem(p: &LjProblem, x: &[f64]) -> Option<Stiffness> {
+    let closest = p.last.borrow().closest?;
+    at_closest(&p.geometry, &p.lj, x, closest)
 }
 
 /// The closest pair within `rc` among the pairs of a Verlet list, for a

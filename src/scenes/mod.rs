@@ -75,21 +75,6 @@ impl Observable {
     }
 }
 
-/// A link to another scene in a state this one computed ("the leapfrog
-/// amplification matrix at this run's Omega dt"): the page shows it as a
-/// link, the report lists it. Only data here: the page builds the URL
-/// (`?scene=SCENE&PARAM=VALUE...`, the URL contract of README.md).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Link {
-    /// Stable while the scene runs (the page's element id is link-NAME).
-    pub name: String,
-    pub label: String,
-    /// The scene the link opens.
-    pub scene: &'static str,
-    /// Its parameters, as raw values (numbers round-trip exactly).
-    pub params: Vec<(&'static str, String)>,
-}
-
 /// One running scene.
 pub trait Scene {
     /// Advances one step. `Err(reason)` means the state blew up or turned
@@ -153,8 +138,12 @@ pub trait Scene {
         None
     }
 
-    /// Links to other scenes in a state this one computed (none by default).
-    fn links(&self) -> Vec<Link> {
+    /// Links to other scenes in a state this one computed ("the leapfrog
+    /// amplification matrix at this run's Omega dt"): (label, query string
+    /// such as `?scene=stability&omega_dt=0.36`, the URL contract of
+    /// README.md); the page shows them as links under the readouts, the
+    /// report lists them. None by default.
+    fn links(&self) -> Vec<(String, String)> {
         Vec::new()
     }
 }

@@ -1,7 +1,7 @@
 //! A scene being run: the step counter, the divergence state, and the report
 //! in the JSON/CSV shape of the CLI contract (README.md, "Command line").
 
-use super::{Link, Observable, Params, Reading, Scene, SceneSpec, Series};
+use super::{Observable, Params, Reading, Scene, SceneSpec, Series};
 use crate::render::Figure;
 use serde_json::{json, Map, Value as Json};
 
@@ -168,7 +168,7 @@ impl Run {
     }
 
     /// Links to other scenes in a state this run computed.
-    pub fn links(&self) -> Vec<Link> {
+    pub fn links(&self) -> Vec<(String, String)> {
         self.scene.links()
     }
 
@@ -210,7 +210,8 @@ pub struct Report {
     pub status: Status,
     pub observables: Vec<Observable>,
     pub series: Vec<Series>,
-    pub links: Vec<Link>,
+    /// (label, query string) of links to other scenes.
+    pub links: Vec<(String, String)>,
     pub notes: Vec<String>,
 }
 
@@ -265,14 +266,7 @@ impl Report {
         let links: Vec<Json> = self
             .links
             .iter()
-            .map(|l| {
-                let params: Map<String, Json> = l
-                    .params
-                    .iter()
-                    .map(|(k, v)| (k.to_string(), json!(v)))
-                    .collect();
-                json!({ "name": l.name, "label": l.label, "scene": l.scene, "params": params })
-            })
+            .map(|(label, query)| json!({ "label": label, "query": query }))
             .collect();
         let (status, at, reason) = match &self.status {
             Status::Ok => ("ok", Json::Null, Json::Null),

@@ -52,7 +52,9 @@ pub enum Headroom {
 pub struct Overlay {
     pub scheme: Scheme,
     pub points: Vec<Point>,
-    /// The stiffest point the flow does not amplify (largest |z|).
+    /// The stiffest point the flow does not amplify (largest |z|): the
+    /// margin is its. A smaller point may be outside too (explicit Euler
+    /// never holds an undamped oscillation): `outside` counts those.
     pub limiting: Option<usize>,
     pub headroom: Headroom,
     /// How many points (first-order schemes) or step-matrix eigenvalues
@@ -264,6 +266,13 @@ mod tests {
         assert_eq!(o.headroom, Headroom::Never);
         assert_eq!(o.outside, 2);
         assert!((o.margin().unwrap() + 0.1).abs() < 1e-15);
+        // Kepler at perihelion: the saddle's contracting -1 is the stiffest
+        // and fits (margin 1); the orbit's +-0.1 i never fit, counted apart.
+        let zs = [-1.0, 1.0].map(Complex::real);
+        let zs = [zs[0], zs[1], Complex::new(0.0, 0.1), Complex::new(0.0, -0.1)];
+        let o = Overlay::first_order(Scheme::ExplicitEuler, &zs).unwrap();
+        assert_eq!((o.limiting, o.outside), (Some(0), 2));
+        assert!((o.margin().unwrap() - 1.0).abs() < 1e-12);
         // Implicit Euler holds the whole negative axis; a growing point does not count.
         let o = Overlay::first_order(
             Scheme::ImplicitEuler,

@@ -6,6 +6,7 @@ use crate::experiments::distance;
 use crate::experiments::sweep::{Kind, Sweep, REVERSAL_STEPS};
 use crate::integrators::Scheme;
 use crate::scenes::{Observable, Reading, Series};
+use crate::stability::characteristic;
 
 pub fn all(s: &Integrators) -> Vec<Observable> {
     let t = s.t();
@@ -99,6 +100,18 @@ fn stability(tr: &Track, dt: f64) -> Vec<Observable> {
             format!("z_abs_{n}"),
             format!("{l}: stiffest |z| = |λ|δt"),
             reading(z, ""),
+        ),
+        Observable::new(
+            format!("outside_{n}"),
+            if characteristic(tr.scheme).is_some() {
+                format!("{l}: z outside the region (not growing in the flow)")
+            } else {
+                format!("{l}: step-matrix eigenvalues with |ζ| > 1")
+            },
+            match tr.overlay() {
+                Ok(o) => Reading::number(o.outside as f64, ""),
+                Err(why) => Reading::Missing(why.to_string()),
+            },
         ),
         Observable::new(
             format!("edge_dt_{n}"),

@@ -269,6 +269,13 @@ impl Scene for Lyapunov {
         readings::series(self)
     }
 
+    /// The reference copy's Omega dt on the stability scene's leapfrog matrix.
+    fn links(&self) -> Vec<(String, String)> {
+        self.twins.as_ref().map_or(Vec::new(), |tw| {
+            super::lj::stiffness_links(tw.reference.stiffness(), tw.dt)
+        })
+    }
+
     fn inactive(&self) -> Vec<(&'static str, &'static str)> {
         let mut out = Vec::new();
         if self.eps == 0.0 {

@@ -39,6 +39,10 @@ pub fn all(s: &Lyapunov) -> Vec<Observable> {
         tw.identical(),
     ));
     out.extend(energy_readings(s));
+    out.extend(crate::scenes::lj::stiffness_readings(
+        tw.reference.stiffness(),
+        tw.dt,
+    ));
     out.push(Observable::count(
         "force_evaluations",
         "force evaluations (both copies)",

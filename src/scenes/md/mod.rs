@@ -12,6 +12,7 @@ use crate::integrators::Integrator;
 use crate::md::dynamics::LjProblem;
 use crate::md::lattice::{fcc, fcc_geometry, thermalise};
 use crate::md::neighbours::VerletList;
+use crate::md::stiffness::{self, Stiffness};
 use crate::md::thermo::{thermo_of, Thermo};
 use crate::md::{Cutoff, LennardJones, System};
 use crate::render::Figure;
@@ -114,6 +115,12 @@ impl Md {
         t
     }
 
+    /// Omega at the closest pair of the last force evaluation.
+    fn stiffness(&self) -> Option<Stiffness> {
+        let (_, x, _) = self.integrator.state();
+        stiffness::of_problem(&self.problem, x)
+    }
+
     fn record(&mut self) {
         let t = self.now();
         self.history.push((self.steps, t));
@@ -137,7 +144,7 @@ impl Scene for Md {
 
     fn observables(&self) -> Vec<Observable> {
         let t = self.now();
-        vec![
+        let mut out = vec![
             Observable::count("atoms", "atoms N", self.system.atoms() as f64),
             Observable::number("temperature", "temperature", t.temperature, "ε/k_B"),
             Observable::number(
@@ -155,7 +162,13 @@ impl Scene for Md {
                 t.total_per_atom - self.history[0].1.total_per_atom,
                 "ε",
             ),
-        ]
+        ];
+        out.extend(super::lj::stiffness_readings(self.stiffness(), self.dt));
+        out
+    }
+
+    fn links(&self) -> Vec<(String, String)> {
+        super::lj::stiffness_links(self.stiffness(), self.dt)
     }
 
     fn series(&self) -> Vec<Series> {

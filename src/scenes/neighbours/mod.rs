@@ -70,6 +70,7 @@ pub struct Neighbours {
     cell_factor: f64,
     atom: usize,
     steps: u64,
+    dt: f64,
     cost: CostSweep,
 }
 
@@ -99,8 +100,15 @@ impl Neighbours {
             cell_factor,
             atom,
             steps: 0,
+            dt: p.number("dt"),
             cost,
         }
+    }
+
+    /// Omega at the closest pair of the last force evaluation.
+    fn stiffness(&self) -> Option<crate::md::stiffness::Stiffness> {
+        let (_, x, _) = self.integrator.state();
+        crate::md::stiffness::of_problem(&self.problem, x)
     }
 
     /// The positions now, wrapped into the box.
@@ -206,7 +214,13 @@ impl Scene for Neighbours {
                 crate::work::Sliced::progress(&self.cost),
             ),
         ]);
+        drop(last);
+        out.extend(super::lj::stiffness_readings(self.stiffness(), self.dt));
         out
+    }
+
+    fn links(&self) -> Vec<(String, String)> {
+        super::lj::stiffness_links(self.stiffness(), self.dt)
     }
 
     fn series(&self) -> Vec<Series> {

@@ -19,6 +19,8 @@ pub struct Elements {
     pub embed_code: HtmlInputElement,
     pub panel: Element,
     pub readouts: Element,
+    /// Links to other scenes in a state this one computed (`Scene::links`).
+    pub scene_links: Element,
     /// What the picture shows, in words, for screen readers (live, calm).
     pub description: Element,
     /// The scene's whole page (what goes fullscreen).
@@ -93,6 +95,10 @@ pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
     attr(&readouts, "aria-label", "observables");
     attr(&readouts, "id", &ids.of("readouts"));
     append(&main_col, &readouts);
+    let scene_links = el("nav", "scene-links", "");
+    attr(&scene_links, "aria-label", "related scenes");
+    attr(&scene_links, "id", &ids.of("scene-links"));
+    append(&main_col, &scene_links);
     append(&body, &main_col);
     let panel = el("section", "controls", "");
     attr(&panel, "aria-label", "parameters");
@@ -102,6 +108,7 @@ pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
     if req.embed {
         show(&links, false);
         show(&readouts, false);
+        show(&scene_links, false);
         show(&panel, req.controls.is_some());
     }
     append(root, &page);
@@ -117,6 +124,7 @@ pub fn build(root: &Element, req: &SceneRequest, ids: &Ids) -> Elements {
         embed_code,
         panel,
         readouts,
+        scene_links,
         description,
         page,
     }

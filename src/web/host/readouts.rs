@@ -3,6 +3,7 @@
 
 use super::Host;
 use crate::web::dom::{append, attr, el};
+use wasm_bindgen::JsCast;
 
 impl Host {
     /// The step count and the observables. The rows are built once and
@@ -55,6 +56,37 @@ impl Host {
             if *last_value != value {
                 attr(out, "data-value", &value);
                 *last_value = value;
+            }
+        }
+    }
+
+    /// The scene's links as anchors under the readouts: updated in place
+    /// while their number stays (a link being clicked is not replaced),
+    /// rebuilt when it changes.
+    pub(super) fn render_links(&self) {
+        let links = self.session.run.links();
+        let nav = &self.els.scene_links;
+        let anchors = nav.child_nodes();
+        if anchors.length() as usize != links.len() {
+            nav.set_inner_html("");
+            for k in 0..links.len() {
+                let a = el("a", "scene-link", "");
+                attr(&a, "id", &self.ids.of(&format!("scene-link-{k}")));
+                append(nav, &a);
+            }
+        }
+        let anchors = nav.child_nodes();
+        for (k, (label, query)) in links.iter().enumerate() {
+            let Some(a) = anchors.item(k as u32) else {
+                continue;
+            };
+            if a.text_content().as_deref() != Some(label.as_str()) {
+                a.set_text_content(Some(label));
+            }
+            if let Some(a) = a.dyn_ref::<web_sys::HtmlAnchorElement>() {
+                if a.get_attribute("href").as_deref() != Some(query.as_str()) {
+                    a.set_href(query);
+                }
             }
         }
     }

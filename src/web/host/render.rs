@@ -60,6 +60,7 @@ impl Host {
             let _ = root.present();
         }
         self.render_readouts();
+        self.render_links();
         match self.session.run.divergence_message() {
             Some(msg) => {
                 self.els.status_text.set_text_content(Some(&msg));
