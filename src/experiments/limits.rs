@@ -5,9 +5,10 @@
 //! the Verlet family, which acts on x'' = a and has no region in the z
 //! plane, the oscillator's G gives Omega dt <= 2 (sec.5.1-5.2).
 
+use crate::experiments::{reference, REFERENCE_STEPS};
 use crate::integrators::Scheme;
 use crate::numerics::Complex;
-use crate::problems::TestProblem;
+use crate::problems::{linearise, TestProblem};
 use crate::stability::axes::extent_along;
 use crate::stability::characteristic;
 use crate::stability::locus::boundary_locus;
@@ -46,6 +47,16 @@ pub fn explain_instability(scheme: Scheme, p: &dyn TestProblem, dt: f64) -> Opti
         "z = λ dt = {:.4} {:+.4}i (λ = {:.4} {:+.4}i) is outside the stability region, |ζ| = {growth:.4} > 1 per step; {limit} (notes sec.5)",
         z.re, z.im, lambda.re, lambda.im
     ))
+}
+
+/// The problem's z = lambda dt at time t: the eigenvalues of the Jacobian
+/// at its state then (exact where the problem knows it, else an RK4 run
+/// at steps of at most 1e-3), times dt.
+pub fn z_values(p: &dyn TestProblem, t: f64, dt: f64) -> Result<Vec<Complex>, String> {
+    let steps = libm::ceil(t / 1e-3).clamp(1.0, REFERENCE_STEPS as f64) as u64;
+    let (x, v) = reference(p, t, steps).map_err(|e| format!("the state at t = {t}: {e}"))?;
+    let lambdas = linearise(p, &x, &v, t).eigenvalues()?;
+    Ok(lambdas.into_iter().map(|l| l.scale(dt)).collect())
 }
 
 /// The Verlet family on an undamped linear problem: stable for Omega dt <= 2.

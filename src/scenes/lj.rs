@@ -2,8 +2,8 @@
 
 use super::params::format_number;
 use super::{Observable, Params};
-use crate::md::stiffness::Stiffness;
 use crate::md::geometry::Geometry;
+use crate::md::stiffness::Stiffness;
 
 /// The units of the 3-D Lennard-Jones scenes, named once.
 pub const UNITS_3D: &str = "Lennard-Jones reduced units: lengths in σ, energies in ε, time in τ = σ√(m/ε), temperature in ε/k_B, pressure in ε/σ³ (m = σ = ε = k_B = 1).";
@@ -39,8 +39,20 @@ pub fn stiffness_readings(s: Option<Stiffness>, dt: f64) -> Vec<Observable> {
             "1/τ",
             NO_PAIR,
         ),
-        Observable::maybe("closest_r", "closest pair distance", s.map(|s| s.r), "σ", NO_PAIR),
-        Observable::maybe("omega_dt", "Ω δt (Verlet: stable up to 2)", omega.map(|w| w * dt), "", NO_PAIR),
+        Observable::maybe(
+            "closest_r",
+            "closest pair distance",
+            s.map(|s| s.r),
+            "σ",
+            NO_PAIR,
+        ),
+        Observable::maybe(
+            "omega_dt",
+            "Ω δt (Verlet: stable up to 2)",
+            omega.map(|w| w * dt),
+            "",
+            NO_PAIR,
+        ),
         Observable::maybe(
             "omega_margin",
             "margin to the Verlet limit: 2 - Ω δt",

@@ -203,7 +203,7 @@ impl Overlay {
 
 /// Why a margin is missing.
 pub const UNLIMITED: &str =
-    "unbounded: the region holds the stiffest mode's whole ray (looked at up to |z| = 1000)";
+    "none: the region holds the stiffest mode's whole ray (looked at up to |z| = 1000), so no step limit applies";
 pub const NOTHING: &str =
     "none: every mode grows in the exact flow here (a saddle of the potential), so no step limit applies";
 
@@ -269,7 +269,12 @@ mod tests {
         // Kepler at perihelion: the saddle's contracting -1 is the stiffest
         // and fits (margin 1); the orbit's +-0.1 i never fit, counted apart.
         let zs = [-1.0, 1.0].map(Complex::real);
-        let zs = [zs[0], zs[1], Complex::new(0.0, 0.1), Complex::new(0.0, -0.1)];
+        let zs = [
+            zs[0],
+            zs[1],
+            Complex::new(0.0, 0.1),
+            Complex::new(0.0, -0.1),
+        ];
         let o = Overlay::first_order(Scheme::ExplicitEuler, &zs).unwrap();
         assert_eq!((o.limiting, o.outside), (Some(0), 2));
         assert!((o.margin().unwrap() - 1.0).abs() < 1e-12);

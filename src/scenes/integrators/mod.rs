@@ -46,6 +46,36 @@ choice_enum! {
 
 const SCHEME_OPTIONS: [(&str, &str); 16] = options(Scheme::ALL);
 
+/// The problem picker, shared with the stability scene (same names, so a
+/// link carries a problem from one scene to the other).
+pub const PROBLEM: ParamSpec =
+    ParamSpec::choice("problem", "problem", "kepler", &ProblemChoice::OPTIONS)
+        .help("What is integrated, and what makes it hard.");
+
+/// The problems' own parameters, shared with the stability scene.
+pub const ECCENTRICITY: ParamSpec =
+    ParamSpec::number("eccentricity", "eccentricity e", "0.5", 0.0, 0.9)
+        .help("Kepler: 0 is a circle; 0.9 makes close, fast perihelion passes.");
+pub const AMPLITUDE: ParamSpec = ParamSpec::number(
+    "amplitude",
+    "amplitude θ0",
+    "3",
+    0.1,
+    std::f64::consts::PI - 1e-3,
+)
+.unit("rad")
+.help("Pendulum: released at rest at θ0; near π it creeps over the top.");
+pub const ENERGY: ParamSpec = ParamSpec::number("energy", "dimer energy E", "2", -0.9, 20.0)
+    .unit("ε")
+    .help("LJ dimer: total energy; high E drives the pair into the r^-12 wall.");
+pub const DAMPING: ParamSpec = ParamSpec::number("damping", "damping γ", "0.1", 0.0, 2.0)
+    .unit("1/time")
+    .help("Damped oscillator: x'' = -x - γ x' (a velocity-dependent force).");
+pub const STIFFNESS: ParamSpec =
+    ParamSpec::number("stiffness", "bond stiffness k_f", "1000", 1.0, 1e5)
+        .log()
+        .help("Stiff pair: the fast bond; explicit schemes need dt below ~0.6/sqrt(k_f).");
+
 static PARAMS: [ParamSpec; 11] = [
     ParamSpec::set(
         "scheme",
@@ -55,34 +85,18 @@ static PARAMS: [ParamSpec; 11] = [
     )
     .aliases(&[("leapfrog", "staggered_leapfrog")])
     .help("Schemes run side by side."),
-    ParamSpec::choice("problem", "problem", "kepler", &ProblemChoice::OPTIONS)
-        .help("What is integrated, and what makes it hard."),
+    PROBLEM,
     ParamSpec::choice("view", "view", "overview", &View::OPTIONS)
         .help("Which measurements are drawn."),
     ParamSpec::number("dt", "time step dt", "0.01", 1e-4, 3.0)
         .log()
         .unit("time")
         .help("The step every scheme takes; steps per frame set the speed."),
-    ParamSpec::number("eccentricity", "eccentricity e", "0.5", 0.0, 0.9)
-        .help("Kepler: 0 is a circle; 0.9 makes close, fast perihelion passes."),
-    ParamSpec::number(
-        "amplitude",
-        "amplitude θ0",
-        "3",
-        0.1,
-        std::f64::consts::PI - 1e-3,
-    )
-    .unit("rad")
-    .help("Pendulum: released at rest at θ0; near π it creeps over the top."),
-    ParamSpec::number("energy", "dimer energy E", "2", -0.9, 20.0)
-        .unit("ε")
-        .help("LJ dimer: total energy; high E drives the pair into the r^-12 wall."),
-    ParamSpec::number("damping", "damping γ", "0.1", 0.0, 2.0)
-        .unit("1/time")
-        .help("Damped oscillator: x'' = -x - γ x' (a velocity-dependent force)."),
-    ParamSpec::number("stiffness", "bond stiffness k_f", "1000", 1.0, 1e5)
-        .log()
-        .help("Stiff pair: the fast bond; explicit schemes need dt below ~0.6/sqrt(k_f)."),
+    ECCENTRICITY,
+    AMPLITUDE,
+    ENERGY,
+    DAMPING,
+    STIFFNESS,
     ParamSpec::integer("substeps", "r-RESPA substeps M", "8", 1.0, 64.0)
         .help("r-RESPA: fast-force substeps per step (the stiff pair's bond is fast)."),
     ParamSpec::number("t_final", "sweep final time", "20", 1.0, 1000.0)
@@ -128,8 +142,45 @@ pub fn problem_from(p: &Params) -> Box<dyn TestProblem> {
     }
 }
 
+/// The problem parameters that `problem` does not take, each with why.
+pub fn problem_inactive(problem: ProblemChoice) -> Vec<(&'static str, &'static str)> {
+    [
+        (
+            "eccentricity",
+            ProblemChoice::Kepler,
+            "only the Kepler problem has an eccentricity",
+        ),
+        (
+            "amplitude",
+            ProblemChoice::Pendulum,
+            "only the pendulum has an amplitude",
+        ),
+        (
+            "energy",
+            ProblemChoice::LjDimer,
+            "only the Lennard-Jones dimer takes an energy",
+        ),
+        (
+            "damping",
+            ProblemChoice::Damped,
+            "only the damped oscillator is damped",
+        ),
+        (
+            "stiffness",
+            ProblemChoice::Stiff,
+            "only the stiff pair has a bond stiffness",
+        ),
+    ]
+    .into_iter()
+    .filter(|(_, p, _)| *p != problem)
+    .map(|(name, _, why)| (name, why))
+    .collect()
+}
+
 pub struct Integrators {
     problem: ProblemChoice,
+    /// The problem's own parameter (name, raw value), for links.
+    problem_param: Option<(&'static str, f64)>,
     tracks: Vec<Track>,
     view: View,
     dt: f64,
@@ -164,8 +215,15 @@ impl Integrators {
             .map(|&s| Track::new(s, problem, dt, substeps, view == View::Overview))
             .collect();
         let (x0, v0) = problem.initial();
+        let taken = problem_inactive(p.pick("problem"));
+        let problem_param = [ECCENTRICITY, AMPLITUDE, ENERGY, DAMPING, STIFFNESS]
+            .iter()
+            .map(|spec| spec.name)
+            .find(|name| taken.iter().all(|(n, _)| n != name))
+            .map(|name| (name, p.number(name)));
         let mut scene = Integrators {
             problem: p.pick("problem"),
+            problem_param,
             e0: problem.energy(&x0, &v0),
             samples: Samples::new(),
             tracks,
@@ -258,39 +316,7 @@ impl Scene for Integrators {
     }
 
     fn inactive(&self) -> Vec<(&'static str, &'static str)> {
-        let mut out = Vec::new();
-        let only = |c: ProblemChoice| self.problem != c;
-        for (name, problem, why) in [
-            (
-                "eccentricity",
-                ProblemChoice::Kepler,
-                "only the Kepler problem has an eccentricity",
-            ),
-            (
-                "amplitude",
-                ProblemChoice::Pendulum,
-                "only the pendulum has an amplitude",
-            ),
-            (
-                "energy",
-                ProblemChoice::LjDimer,
-                "only the Lennard-Jones dimer takes an energy",
-            ),
-            (
-                "damping",
-                ProblemChoice::Damped,
-                "only the damped oscillator is damped",
-            ),
-            (
-                "stiffness",
-                ProblemChoice::Stiff,
-                "only the stiff pair has a bond stiffness",
-            ),
-        ] {
-            if only(problem) {
-                out.push((name, why));
-            }
-        }
+        let mut out = problem_inactive(self.problem);
         if !self.tracks.iter().any(|t| t.scheme == Scheme::Respa) {
             out.push(("substeps", "only r-RESPA takes substeps"));
         }
@@ -303,6 +329,10 @@ impl Scene for Integrators {
             out.push(("dt", "the sweeps of this view choose their own dt"));
         }
         out
+    }
+
+    fn links(&self) -> Vec<(String, String)> {
+        readings::links(self)
     }
 
     fn still(&self) -> Option<&'static str> {

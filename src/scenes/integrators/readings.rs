@@ -5,6 +5,7 @@ use super::{Integrators, View};
 use crate::experiments::distance;
 use crate::experiments::sweep::{Kind, Sweep, REVERSAL_STEPS};
 use crate::integrators::Scheme;
+use crate::scenes::params::format_number;
 use crate::scenes::{Observable, Reading, Series};
 use crate::stability::characteristic;
 
@@ -119,6 +120,45 @@ fn stability(tr: &Track, dt: f64) -> Vec<Observable> {
             reading(edge_dt, "time"),
         ),
     ]
+}
+
+/// Each track's z on the stability scene: a first-order scheme's with the
+/// same problem, state time and dt loaded as points; a Verlet scheme's
+/// stiffest oscillation as Omega dt on the leapfrog matrix.
+pub fn links(s: &Integrators) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for tr in &s.tracks {
+        let Ok(o) = tr.overlay() else { continue };
+        let Some(k) = o.limiting else { continue };
+        let (n, l, z) = (tr.scheme.name(), tr.scheme.label(), o.points[k].z);
+        if characteristic(tr.scheme).is_some() {
+            let mut q = format!(
+                "?scene=stability&scheme={n}&points=problem&problem={}&at_t={}&dt={}",
+                s.problem.name(),
+                format_number(s.t()),
+                format_number(s.dt)
+            );
+            if let Some((name, value)) = s.problem_param {
+                q.push_str(&format!("&{name}={}", format_number(value)));
+            }
+            out.push((
+                format!("{l}: this state's z = λδt on the stability scene"),
+                q,
+            ));
+        } else if z.re.abs() <= 1e-9 * z.abs() {
+            out.push((
+                format!(
+                    "{l}: Ω δt = {:.3} on the Verlet amplification matrix",
+                    z.abs()
+                ),
+                format!(
+                    "?scene=stability&omega_dt={}",
+                    format_number(z.abs().min(3.0))
+                ),
+            ));
+        }
+    }
+    out
 }
 
 /// Why a track has no stiffest z.

@@ -4,7 +4,7 @@
 //! sec.5.0.1: every eigenvalue "will have to fall within the stability
 //! region").
 
-use super::figure::{hint, time_axis};
+use super::figure::time_axis;
 use super::Integrators;
 use crate::render::range::padded;
 use crate::render::{Axis, Item, Panel, Rgba};
@@ -106,9 +106,6 @@ pub fn margin(s: &Integrators) -> Panel {
         items.push(Item::line(pts, i, Some(tr.scheme.label().into())));
     }
     let y = padded(ys, 0.08, (-1.0, 1.0));
-    if s.steps == 0 {
-        items.push(hint(x, y, "press Play: each scheme's margin against t"));
-    }
     Panel {
         id: "margin",
         title: "margin |z_edge| - |z| of the stiffest z (< 0: outside)".into(),

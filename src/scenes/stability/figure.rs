@@ -23,7 +23,11 @@ pub fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
 
 fn z_plane(s: &Stability) -> Panel {
     let z = s.z();
-    let w = geometry::window_holding(&[z]);
+    let mut zs = vec![z];
+    if let Some(Ok(loaded)) = s.loaded.as_ref().map(|l| l.zs.as_ref()) {
+        zs.extend(loaded);
+    }
+    let w = geometry::window_holding(&zs);
     let mut items = Vec::new();
     for (i, t) in s.tracks.iter().enumerate() {
         let runs = geometry::region(t.scheme, &t.cp, w);
@@ -62,6 +66,9 @@ fn z_plane(s: &Stability) -> Panel {
         text: "z".into(),
         color: Rgba::BLACK,
     });
+    if let Some(l) = &s.loaded {
+        items.extend(l.items());
+    }
     Panel {
         id: "zplane",
         title: format!("stability regions; z = αδt = {:.3} {:+.3}i", z.re, z.im),

@@ -3,6 +3,7 @@
 //! (notes ch.1 sec.5).
 
 pub(crate) mod figure;
+pub mod loaded;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::integrators::catalogue::options;
@@ -21,7 +22,12 @@ use std::collections::VecDeque;
 /// The schemes whose regions are drawn: every one with a model form.
 const SCHEME_OPTIONS: [(&str, &str); SCHEMES.len()] = options(SCHEMES);
 
-static PARAMS: [ParamSpec; 5] = [
+use super::integrators::{
+    ProblemChoice, AMPLITUDE, DAMPING, ECCENTRICITY, ENERGY, PROBLEM, STIFFNESS,
+};
+use loaded::{Loaded, Points, AT_T, POINTS};
+
+static PARAMS: [ParamSpec; 13] = [
     ParamSpec::set("scheme", "schemes", "euler,ab2,rk4", &SCHEME_OPTIONS)
         .aliases(&[("leapfrog", "two_step_leapfrog")])
         .help("Schemes whose stability regions and trajectories are shown."),
@@ -37,6 +43,14 @@ static PARAMS: [ParamSpec; 5] = [
         .help("The time step: z = alpha dt moves along a ray as dt grows."),
     ParamSpec::number("omega_dt", "Omega dt", "1", 0.0, 3.0)
         .help("Oscillator x'' = -Omega^2 x under leapfrog/Verlet: stable up to Omega dt = 2."),
+    POINTS,
+    PROBLEM,
+    ECCENTRICITY,
+    AMPLITUDE,
+    ENERGY,
+    DAMPING,
+    STIFFNESS,
+    AT_T,
 ];
 
 pub const SPEC: SceneSpec = SceneSpec {
@@ -66,6 +80,10 @@ struct Track {
 
 pub struct Stability {
     tracks: Vec<Track>,
+    /// A real problem's z = lambda dt, when the points choice asks for it.
+    loaded: Option<Loaded>,
+    points: Points,
+    problem: ProblemChoice,
     alpha: Complex,
     dt: f64,
     omega_dt: f64,
@@ -93,6 +111,9 @@ impl Stability {
             .collect();
         Stability {
             tracks,
+            loaded: Loaded::from(p, dt),
+            points: p.pick("points"),
+            problem: p.pick("problem"),
             alpha,
             dt,
             omega_dt: p.number("omega_dt"),
@@ -137,7 +158,15 @@ impl Scene for Stability {
             out.extend(scheme_readings(t, z));
         }
         out.extend(oscillator_readings(self.omega_dt));
+        if let Some(l) = &self.loaded {
+            let schemes: Vec<Scheme> = self.tracks.iter().map(|t| t.scheme).collect();
+            out.extend(l.readings(&schemes));
+        }
         out
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        loaded::inactive(self.points, self.problem)
     }
 
     fn series(&self) -> Vec<Series> {
