@@ -153,3 +153,52 @@ fn omega_dt_of_the_lj_liquid_predicts_where_md_blows_up() {
         "blow-up at {blow_up}, Omega dt = 2 at {predicted}: ratio {ratio}"
     );
 }
+
+/// The Verlet family's step matrices are the integrators' own updates: on
+/// the damped oscillator (a velocity-dependent force), each integrator's
+/// growth per step over 80 steps (after 80) matches the spectral radius of its M.
+#[test]
+fn the_step_matrices_grow_as_the_integrators_do() {
+    const STEPS_M: usize = 80;
+    use particle_lab::integrators::Problem;
+    use particle_lab::numerics::eigen::{spectral_radius, Square};
+    use particle_lab::problems::{linearise, DampedOscillator, TestProblem};
+    use particle_lab::stability::verlet::step_matrix;
+    let p = DampedOscillator {
+        omega: 1.0,
+        gamma: 0.3,
+    };
+    let (x0, v0) = p.initial();
+    let l = linearise(&p, &x0, &v0, 0.0);
+    for scheme in [
+        Scheme::StaggeredLeapfrog,
+        Scheme::StormerVerlet,
+        Scheme::VelocityVerlet,
+        Scheme::PositionVerlet,
+        Scheme::VelocityCorrectedVerlet,
+        Scheme::Respa,
+    ] {
+        for dt in [0.5, 1.9, 2.2] {
+            let (size, m) = step_matrix(scheme, &l.second_order(), dt, 4).unwrap();
+            let rho = spectral_radius(Square { n: size, a: &m }).unwrap();
+            let mut it = scheme.build(4);
+            it.start(&p, &x0, &v0, dt).unwrap();
+            let norm = |it: &dyn particle_lab::integrators::Integrator| {
+                let (_, x, v) = it.state();
+                (x[0] * x[0] + v[0] * v[0]).sqrt()
+            };
+            for _ in 0..STEPS_M {
+                it.step(&p as &dyn Problem).unwrap();
+            }
+            let a = norm(it.as_ref());
+            for _ in 0..STEPS_M {
+                it.step(&p as &dyn Problem).unwrap();
+            }
+            let growth = (norm(it.as_ref()) / a).powf(1.0 / STEPS_M as f64);
+            assert!(
+                (growth - rho).abs() < 1e-2 * rho,
+                "{scheme:?} at dt = {dt}: growth {growth} per step, rho(M) = {rho}"
+            );
+        }
+    }
+}

@@ -290,7 +290,9 @@ mod tests {
 
     #[test]
     fn velocity_verlet_on_an_oscillator_and_a_saddle() {
-        // x'' = -4 x: Omega = 2, at dt = 0.5 Omega dt = 1, so dt may double.
+        // x'' = -4 x: Omega = 2, at dt = 0.5 Omega dt = 1, so dt may double
+        // (z = i, the edge at 2i: margin 1); eq. 22's closed form and the
+        // step matrix's bisection agree.
         let (a, b) = ([-4.0], [0.0]);
         let sys = SecondOrder {
             n: 1,
@@ -299,7 +301,9 @@ mod tests {
             fast: None,
         };
         let o = Overlay::verlet(Scheme::VelocityVerlet, &sys, 0.5, 1).unwrap();
-        assert!((o.margin().unwrap() - 0.5).abs() < 1e-7, "{o:?}");
+        assert!((o.margin().unwrap() - 1.0).abs() < 1e-12, "{o:?}");
+        let k = edge_multiple(Scheme::VelocityVerlet, &sys, (0.5, 1), 1.0, 1e4).unwrap();
+        assert!((k.unwrap() - 2.0).abs() < 1e-8, "{k:?}");
         let (z, edge) = o.edge_point().unwrap();
         assert!((z.abs() - 1.0).abs() < 1e-12 && (edge.unwrap().abs() - 2.0).abs() < 1e-7);
         // x'' = +x: the flow's own saddle, no limit.
