@@ -138,6 +138,15 @@ pub trait Scene {
     fn still(&self) -> Option<&'static str> {
         None
     }
+
+    /// Links to other scenes in a state this one computed ("the leapfrog
+    /// amplification matrix at this run's Omega dt"): (label, query string
+    /// such as `?scene=stability&omega_dt=0.36`, the URL contract of
+    /// README.md); the page shows them as links under the readouts, the
+    /// report lists them. None by default.
+    fn links(&self) -> Vec<(String, String)> {
+        Vec::new()
+    }
 }
 
 /// A scene's declaration: its name, what it teaches, its parameters and how

@@ -167,6 +167,11 @@ impl Run {
         self.scene.still()
     }
 
+    /// Links to other scenes in a state this run computed.
+    pub fn links(&self) -> Vec<(String, String)> {
+        self.scene.links()
+    }
+
     /// "diverged at step k: reason", or None while the run is fine.
     pub fn divergence_message(&self) -> Option<String> {
         match &self.status {
@@ -191,6 +196,7 @@ impl Run {
             status: self.status.clone(),
             observables: self.observables(),
             series: self.series(),
+            links: self.links(),
             notes,
         }
     }
@@ -204,6 +210,8 @@ pub struct Report {
     pub status: Status,
     pub observables: Vec<Observable>,
     pub series: Vec<Series>,
+    /// (label, query string) of links to other scenes.
+    pub links: Vec<(String, String)>,
     pub notes: Vec<String>,
 }
 
@@ -255,6 +263,11 @@ impl Report {
                 )
             })
             .collect();
+        let links: Vec<Json> = self
+            .links
+            .iter()
+            .map(|(label, query)| json!({ "label": label, "query": query }))
+            .collect();
         let (status, at, reason) = match &self.status {
             Status::Ok => ("ok", Json::Null, Json::Null),
             Status::Diverged { step, reason } => ("diverged", json!(step), json!(reason)),
@@ -270,6 +283,7 @@ impl Report {
             "missing": missing,
             "units": units,
             "series": series,
+            "links": links,
             "notes": self.notes,
         })
     }

@@ -1,10 +1,13 @@
 //! The integrators scene's readouts and its sweep tables.
 
+use super::tracks::Track;
 use super::{Integrators, View};
 use crate::experiments::distance;
 use crate::experiments::sweep::{Kind, Sweep, REVERSAL_STEPS};
 use crate::integrators::Scheme;
+use crate::scenes::params::format_number;
 use crate::scenes::{Observable, Reading, Series};
+use crate::stability::characteristic;
 
 pub fn all(s: &Integrators) -> Vec<Observable> {
     let t = s.t();
@@ -51,6 +54,7 @@ pub fn all(s: &Integrators) -> Vec<Observable> {
             info.storage,
             "words per dof",
         ));
+        out.extend(stability(tr, s.dt));
         if s.view == View::Convergence {
             out.extend(fitted(&s.sweep, i, tr.scheme, l));
         }
@@ -62,6 +66,103 @@ pub fn all(s: &Integrators) -> Vec<Observable> {
     ));
     out
 }
+
+/// Where the track's z = lambda dt sits on its scheme's region: the
+/// margin (signed distance of the stiffest z to the boundary along its
+/// ray), |z| and the largest stable dt at this state.
+fn stability(tr: &Track, dt: f64) -> Vec<Observable> {
+    let (n, l) = (tr.scheme.name(), tr.scheme.label());
+    let (margin, z, edge_dt) = match tr.overlay() {
+        Ok(o) => {
+            let z = o.limiting.map(|k| o.points[k].z.abs());
+            let margin = o.margin().map_err(String::from);
+            let edge = o
+                .edge_dt(dt)
+                .ok_or_else(|| margin.clone().err().unwrap_or_default());
+            (margin, z.ok_or_else(|| NO_MODE.to_string()), edge)
+        }
+        Err(why) => (
+            Err(why.to_string()),
+            Err(why.to_string()),
+            Err(why.to_string()),
+        ),
+    };
+    let reading = |r: Result<f64, String>, unit| match r {
+        Ok(v) => Reading::number(v, unit),
+        Err(why) => Reading::Missing(why),
+    };
+    vec![
+        Observable::new(
+            format!("margin_{n}"),
+            format!("{l}: margin |z_edge| - |z|"),
+            reading(margin, ""),
+        ),
+        Observable::new(
+            format!("z_abs_{n}"),
+            format!("{l}: stiffest |z| = |λ|δt"),
+            reading(z, ""),
+        ),
+        Observable::new(
+            format!("outside_{n}"),
+            if characteristic(tr.scheme).is_some() {
+                format!("{l}: z outside the region (not growing in the flow)")
+            } else {
+                format!("{l}: step-matrix eigenvalues with |ζ| > 1")
+            },
+            match tr.overlay() {
+                Ok(o) => Reading::number(o.outside as f64, ""),
+                Err(why) => Reading::Missing(why.to_string()),
+            },
+        ),
+        Observable::new(
+            format!("edge_dt_{n}"),
+            format!("{l}: largest stable δt at this state"),
+            reading(edge_dt, "time"),
+        ),
+    ]
+}
+
+/// Each track's z on the stability scene: a first-order scheme's with the
+/// same problem, state time and dt loaded as points; a Verlet scheme's
+/// stiffest oscillation as Omega dt on the leapfrog matrix.
+pub fn links(s: &Integrators) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for tr in &s.tracks {
+        let Ok(o) = tr.overlay() else { continue };
+        let Some(k) = o.limiting else { continue };
+        let (n, l, z) = (tr.scheme.name(), tr.scheme.label(), o.points[k].z);
+        if characteristic(tr.scheme).is_some() {
+            let mut q = format!(
+                "?scene=stability&scheme={n}&points=problem&problem={}&at_t={}&dt={}",
+                s.problem.name(),
+                format_number(s.t()),
+                format_number(s.dt)
+            );
+            if let Some((name, value)) = s.problem_param {
+                q.push_str(&format!("&{name}={}", format_number(value)));
+            }
+            out.push((
+                format!("{l}: this state's z = λδt on the stability scene"),
+                q,
+            ));
+        } else if z.re.abs() <= 1e-9 * z.abs() {
+            out.push((
+                format!(
+                    "{l}: Ω δt = {:.3} on the Verlet amplification matrix",
+                    z.abs()
+                ),
+                format!(
+                    "?scene=stability&omega_dt={}",
+                    format_number(z.abs().min(3.0))
+                ),
+            ));
+        }
+    }
+    out
+}
+
+/// Why a track has no stiffest z.
+const NO_MODE: &str = "none: every mode grows in the exact flow here";
 
 /// The orders fitted to a track's global and local errors, or why not.
 fn fitted(sweep: &Sweep, track: usize, scheme: Scheme, l: &str) -> Vec<Observable> {

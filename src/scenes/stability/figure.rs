@@ -1,20 +1,13 @@
 //! The stability scene's figure: the z-plane with the regions, the model
 //! problem's trajectory, and the eigenvalues of the oscillator's G.
 
-use super::{geometry, Stability};
+use super::Stability;
 use crate::numerics::Complex;
 use crate::render::{log10, Axis, Figure, Item, Panel, Rgba};
+use crate::stability::geometry;
 use crate::stability::locus::Branch;
 use crate::stability::oscillator::{eigenvalues, leapfrog_amplification_matrix, spectral_radius};
 use crate::stability::region::Window;
-
-/// The z-plane window that holds every region's interesting part.
-const HOME: Window = Window {
-    x0: -4.5,
-    x1: 1.5,
-    y0: -3.2,
-    y1: 3.2,
-};
 
 pub fn build(s: &Stability) -> Figure {
     Figure {
@@ -22,25 +15,7 @@ pub fn build(s: &Stability) -> Figure {
     }
 }
 
-/// HOME, doubled until it holds z (so that the point is never off the plot,
-/// and the windows repeat, which keeps the region cache warm).
-fn window_for(z: Complex) -> Window {
-    let mut w = HOME;
-    for _ in 0..8 {
-        if z.re > w.x0 && z.re < w.x1 && z.im > w.y0 && z.im < w.y1 {
-            break;
-        }
-        w = Window {
-            x0: w.x0 * 2.0,
-            x1: w.x1 * 2.0,
-            y0: w.y0 * 2.0,
-            y1: w.y1 * 2.0,
-        };
-    }
-    w
-}
-
-fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
+pub fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
     b.iter()
         .map(|p| p.map_or((f64::NAN, f64::NAN), |(_, z)| (z.re, z.im)))
         .collect()
@@ -48,7 +23,11 @@ fn branch_points(b: &Branch) -> Vec<(f64, f64)> {
 
 fn z_plane(s: &Stability) -> Panel {
     let z = s.z();
-    let w = window_for(z);
+    let mut zs = vec![z];
+    if let Some(Ok(loaded)) = s.loaded.as_ref().map(|l| l.zs.as_ref()) {
+        zs.extend(loaded);
+    }
+    let w = geometry::window_holding(&zs);
     let mut items = Vec::new();
     for (i, t) in s.tracks.iter().enumerate() {
         let runs = geometry::region(t.scheme, &t.cp, w);
@@ -87,6 +66,9 @@ fn z_plane(s: &Stability) -> Panel {
         text: "z".into(),
         color: Rgba::BLACK,
     });
+    if let Some(l) = &s.loaded {
+        items.extend(l.items());
+    }
     Panel {
         id: "zplane",
         title: format!("stability regions; z = αδt = {:.3} {:+.3}i", z.re, z.im),
@@ -100,7 +82,7 @@ fn z_plane(s: &Stability) -> Panel {
     }
 }
 
-fn axis_cross(w: Window) -> Item {
+pub fn axis_cross(w: Window) -> Item {
     Item::Line {
         points: vec![
             (w.x0 * 4.0, 0.0),
