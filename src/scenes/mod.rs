@@ -19,6 +19,7 @@ pub mod roundoff;
 pub mod run;
 pub mod series;
 pub mod stability;
+pub mod vortex;
 
 pub use params::{Kind, ParamSpec, Params, Scale, Value};
 pub use reading::{format_reading, Reading};
@@ -172,7 +173,7 @@ pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 8] = [
+    static SCENES: [SceneSpec; 9] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
@@ -181,6 +182,7 @@ pub fn registry() -> &'static [SceneSpec] {
         lyapunov::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
+        vortex::SPEC,
     ];
     &SCENES
 }

@@ -34,7 +34,7 @@ impl Scheme {
     pub const ALL: [Scheme; 4] = [Scheme::Euler, Scheme::Rk2, Scheme::Rk4, Scheme::Ab2];
 
     /// The same scheme in the stability catalogue (its name and label).
-    pub fn stability(self) -> stability::Scheme {
+    pub const fn stability(self) -> stability::Scheme {
         match self {
             Scheme::Euler => stability::Scheme::ExplicitEuler,
             Scheme::Rk2 => stability::Scheme::Rk2,
@@ -43,11 +43,11 @@ impl Scheme {
         }
     }
 
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         self.stability().name()
     }
 
-    pub fn label(self) -> &'static str {
+    pub const fn label(self) -> &'static str {
         self.stability().label()
     }
 

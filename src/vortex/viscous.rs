@@ -29,43 +29,13 @@ use crate::diffusion::{self, ParticleSet, ParticleStrengthExchange};
 use crate::fast_summation::Smoothing;
 use crate::md::rng::SplitMix64;
 
-/// The diffusion methods, as one list.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Diffusion {
-    None,
-    Pse,
-    RandomWalk,
-    CoreSpreading,
-}
-
-impl Diffusion {
-    pub const ALL: [Diffusion; 4] = [
-        Diffusion::None,
-        Diffusion::Pse,
-        Diffusion::RandomWalk,
-        Diffusion::CoreSpreading,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Diffusion::None => "none",
-            Diffusion::Pse => "pse",
-            Diffusion::RandomWalk => "random_walk",
-            Diffusion::CoreSpreading => "core_spreading",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Diffusion::None => "none (inviscid)",
-            Diffusion::Pse => "particle strength exchange",
-            Diffusion::RandomWalk => "random walk",
-            Diffusion::CoreSpreading => "core spreading",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Diffusion> {
-        Diffusion::ALL.into_iter().find(|d| d.name() == name)
+crate::choice_enum! {
+    /// The diffusion methods, as one list.
+    pub enum Diffusion {
+        None = ("none", "none (inviscid)"),
+        Pse = ("pse", "particle strength exchange"),
+        RandomWalk = ("random_walk", "random walk"),
+        CoreSpreading = ("core_spreading", "core spreading"),
     }
 }
 

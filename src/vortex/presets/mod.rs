@@ -15,16 +15,18 @@ use crate::fast_summation::Smoothing;
 use crate::kernels::Kernel;
 use flows::{ellipse, gaussians, sandbox, sheet};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Preset {
-    LambOseen,
-    CoRotating,
-    Merger,
-    Dipole,
-    Kirchhoff,
-    KirchhoffUnstable,
-    Sheet,
-    Sandbox,
+crate::choice_enum! {
+    /// The flows of issue 15, each with its known answer.
+    pub enum Preset {
+        LambOseen = ("lamb_oseen", "Lamb-Oseen vortex (viscous decay)"),
+        CoRotating = ("co_rotating", "two co-rotating vortices"),
+        Merger = ("merger", "co-rotating vortices merging"),
+        Dipole = ("dipole", "counter-rotating pair (dipole)"),
+        Kirchhoff = ("kirchhoff", "Kirchhoff ellipse a/b = 2"),
+        KirchhoffUnstable = ("kirchhoff_unstable", "Kirchhoff ellipse a/b = 4 (unstable)"),
+        Sheet = ("sheet", "Krasny's periodic vortex sheet"),
+        Sandbox = ("sandbox", "sandbox"),
+    }
 }
 
 /// A flow's numbers (each preset reads the ones it needs).
@@ -66,47 +68,6 @@ pub struct Flow {
 }
 
 impl Preset {
-    pub const ALL: [Preset; 8] = [
-        Preset::LambOseen,
-        Preset::CoRotating,
-        Preset::Merger,
-        Preset::Dipole,
-        Preset::Kirchhoff,
-        Preset::KirchhoffUnstable,
-        Preset::Sheet,
-        Preset::Sandbox,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::LambOseen => "lamb_oseen",
-            Preset::CoRotating => "co_rotating",
-            Preset::Merger => "merger",
-            Preset::Dipole => "dipole",
-            Preset::Kirchhoff => "kirchhoff",
-            Preset::KirchhoffUnstable => "kirchhoff_unstable",
-            Preset::Sheet => "sheet",
-            Preset::Sandbox => "sandbox",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Preset::LambOseen => "Lamb-Oseen vortex (viscous decay)",
-            Preset::CoRotating => "two co-rotating vortices",
-            Preset::Merger => "co-rotating vortices merging",
-            Preset::Dipole => "counter-rotating pair (dipole)",
-            Preset::Kirchhoff => "Kirchhoff ellipse a/b = 2",
-            Preset::KirchhoffUnstable => "Kirchhoff ellipse a/b = 4 (unstable)",
-            Preset::Sheet => "Krasny's periodic vortex sheet",
-            Preset::Sandbox => "sandbox",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Preset> {
-        Preset::ALL.into_iter().find(|p| p.name() == name)
-    }
-
     pub fn names() -> String {
         Preset::ALL.map(Preset::name).join(", ")
     }

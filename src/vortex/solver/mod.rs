@@ -38,7 +38,7 @@ pub enum SolverKind {
 impl SolverKind {
     pub const NAMES: [&'static str; 3] = ["direct", "treecode", "vic"];
 
-    pub fn name(&self) -> &'static str {
+    pub const fn name(&self) -> &'static str {
         match self {
             SolverKind::Direct => "direct",
             SolverKind::Treecode { .. } => "treecode",
@@ -46,7 +46,7 @@ impl SolverKind {
         }
     }
 
-    pub fn label(&self) -> &'static str {
+    pub const fn label(&self) -> &'static str {
         match self {
             SolverKind::Direct => "direct summation O(N^2)",
             SolverKind::Treecode { .. } => "Barnes-Hut treecode O(N log N)",
