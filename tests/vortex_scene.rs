@@ -185,22 +185,30 @@ fn switching_the_solver_keeps_the_run_and_measures_it_against_the_direct_sum() {
 }
 
 #[test]
-fn rk4_keeps_the_energy_better_than_euler_on_the_same_flow() {
-    let drift = |scheme: &str| {
-        let mut run = run_with(&[("flow", "co_rotating"), ("scheme", scheme)]);
-        for _ in 0..4 {
-            run.advance(25);
-            run.finish_work(&clock());
-        }
-        let d = value(&run, "energy_drift");
-        println!(
-            "{scheme}: energy drift {d:.2e}, period error {:.2e}",
-            value(&run, "period_error")
-        );
-        d
-    };
-    let (euler, rk4) = (drift("euler"), drift("rk4"));
+fn rk4_keeps_the_energy_better_than_its_euler_twin_on_the_same_flow() {
+    let mut run = run_with(&[
+        ("flow", "co_rotating"),
+        ("scheme", "rk4"),
+        ("twin", "euler"),
+    ]);
+    for _ in 0..4 {
+        run.advance(25);
+        run.finish_work(&clock());
+    }
+    let (rk4, euler) = (
+        value(&run, "energy_drift"),
+        value(&run, "twin_energy_drift"),
+    );
+    let (p4, p1) = (
+        value(&run, "period_error"),
+        value(&run, "twin_period_error"),
+    );
+    println!("energy drift: rk4 {rk4:.2e}, euler {euler:.2e}; period error: rk4 {p4:.2e}, euler {p1:.2e}");
     assert!(euler > 100.0 * rk4, "euler {euler}, rk4 {rk4}");
+    // The pair's period hardly tells them apart (both within 0.15% at t
+    // = 5); the energy, which Euler's spiralling cores do not keep, does.
+    assert!(p1 < 0.01 && p4 < 0.01);
+    assert_eq!(value(&run, "t"), 5.0);
 }
 
 #[test]

@@ -202,14 +202,45 @@ impl Simulation {
         nx: usize,
         ny: usize,
     ) -> Result<GridField, String> {
-        check_grid(lo, hi, nx, ny)?;
-        let nodes = GridField::nodes(lo, hi, nx, ny);
         let spread = match self.kernel {
             Smoothing::Gaussian { core } if self.config.diffusion == Diffusion::CoreSpreading => {
                 Some(core)
             }
             _ => None,
         };
+        self.grid_of(lo, hi, nx, ny, spread)
+    }
+
+    /// The smoothed-particle field omega_eps of eq. 45 on a grid, for
+    /// drawing: the vorticity the direct sum and the treecode induce their
+    /// velocity from (Gaussian blobs; other kernels are drawn as
+    /// `vorticity_grid`). On a lattice coarse against the cores it is
+    /// smooth where the M4' binning shows the lattice.
+    pub fn blob_vorticity_grid(
+        &self,
+        lo: Point,
+        hi: Point,
+        nx: usize,
+        ny: usize,
+    ) -> Result<GridField, String> {
+        match self.kernel {
+            Smoothing::Gaussian { core } if self.particles.spacing.is_some() => {
+                self.grid_of(lo, hi, nx, ny, Some(core))
+            }
+            _ => self.vorticity_grid(lo, hi, nx, ny),
+        }
+    }
+
+    fn grid_of(
+        &self,
+        lo: Point,
+        hi: Point,
+        nx: usize,
+        ny: usize,
+        spread: Option<f64>,
+    ) -> Result<GridField, String> {
+        check_grid(lo, hi, nx, ny)?;
+        let nodes = GridField::nodes(lo, hi, nx, ny);
         let cells =
             |core: f64| ((hi[0] - lo[0]) / core + 24.0) * ((hi[1] - lo[1]) / core + 24.0) * 16.0;
         let values = match spread {

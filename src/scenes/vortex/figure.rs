@@ -12,6 +12,9 @@ use crate::vortex::{Domain, Simulation};
 const FIELD_CELLS: usize = 160;
 /// Particles drawn at most (every k-th above).
 const MAX_DRAWN: usize = 8000;
+/// Up to this many particles the field drawn is the blobs' (48^2 products
+/// each); above, the M4' binning on the lattice.
+const BLOB_FIELD_MAX: usize = 2500;
 /// Colour bands of the particles' circulation.
 const BANDS: i32 = 6;
 
@@ -39,8 +42,16 @@ pub fn build(s: &Vortex) -> Figure {
         },
         View::Flow => vec![
             field(sim, s.particles),
-            answer(sim, &s.history),
-            invariants(&s.history),
+            answer(
+                sim,
+                &s.history,
+                s.twin.as_ref().and_then(|t| t.as_ref().ok()),
+            ),
+            invariants(
+                &s.history,
+                sim.domain,
+                s.twin.as_ref().and_then(|t| t.as_ref().ok()),
+            ),
         ],
     };
     Figure { panels }
@@ -92,8 +103,16 @@ fn field(sim: &Simulation, particles: bool) -> Panel {
     let (dx, dy) = (w / nx as f64, h / ny as f64);
     let mut items = Vec::new();
     let mut colorbar = None;
-    // Cell centres, so the field's cells tile the window.
-    let grid = sim.vorticity_grid(
+    // Cell centres, so the field's cells tile the window. The blobs' own
+    // field where the velocity comes from it (and it is cheap to spread).
+    let blobs = sim.solver_kind().uses_kernel() && sim.particles.len() <= BLOB_FIELD_MAX;
+    let draw = if blobs {
+        Simulation::blob_vorticity_grid
+    } else {
+        Simulation::vorticity_grid
+    };
+    let grid = draw(
+        sim,
         [lo[0] + dx / 2.0, lo[1] + dy / 2.0],
         [hi[0] - dx / 2.0, hi[1] - dy / 2.0],
         nx,
@@ -176,7 +195,7 @@ fn particle_bands(sim: &Simulation) -> Vec<Item> {
 
 /// The preset's first readout with a known answer (or the first one),
 /// measured against t, and its known answer.
-fn answer(sim: &Simulation, h: &History) -> Panel {
+fn answer(sim: &Simulation, h: &History, twin: Option<&super::twin::Twin>) -> Panel {
     let readouts = sim.readouts();
     // The merger's measure is the separation falling; the others' the
     // first number with a known answer.
@@ -204,7 +223,7 @@ fn answer(sim: &Simulation, h: &History) -> Panel {
     };
     let r = &readouts[i];
     // Readout i of each sample: measured (m) or known, against t.
-    let column = |known: bool| -> Vec<(f64, f64)> {
+    let column_of = |h: &History, known: bool| -> Vec<(f64, f64)> {
         h.samples
             .iter()
             .filter_map(|s: &Sample| {
@@ -213,6 +232,7 @@ fn answer(sim: &Simulation, h: &History) -> Panel {
             })
             .collect()
     };
+    let column = |known: bool| column_of(h, known);
     let logged = r.known.is_none();
     let lift = |v: f64| if logged { log10(v.abs()) } else { v };
     let measured: Vec<(f64, f64)> = column(false)
@@ -223,11 +243,28 @@ fn answer(sim: &Simulation, h: &History) -> Panel {
         .into_iter()
         .map(|(t, v)| (t, lift(v)))
         .collect();
-    let values = measured.iter().chain(&known).map(|p| p.1);
+    let twin_line: Vec<(f64, f64)> = twin
+        .map(|t| column_of(&t.history, false))
+        .unwrap_or_default()
+        .into_iter()
+        .map(|(t, v)| (t, lift(v)))
+        .collect();
+    let values = measured.iter().chain(&known).chain(&twin_line).map(|p| p.1);
     let (lo, hi) = crate::render::finite_range(values).unwrap_or((0.0, 1.0));
     let pad = (0.1 * (hi - lo)).max(1e-3 * hi.abs().max(1e-12));
     let t_max = sim.time().max(sim.config.dt);
-    let mut items = vec![Item::line(measured, 0, Some("measured".into()))];
+    let mut items = vec![Item::line(
+        measured,
+        0,
+        Some(format!("measured, {}", sim.config.scheme.name())),
+    )];
+    if let Some(t) = twin {
+        items.push(Item::line(
+            twin_line,
+            2,
+            Some(format!("measured, {}", t.scheme.name())),
+        ));
+    }
     if !known.is_empty() {
         items.push(Item::line(known, 1, Some(format!("known: {}", r.note))));
     }
@@ -252,7 +289,7 @@ fn answer(sim: &Simulation, h: &History) -> Panel {
 }
 
 /// log10 of the invariants' relative drift from the start against t.
-fn invariants(h: &History) -> Panel {
+fn invariants(h: &History, domain: Domain, twin: Option<&super::twin::Twin>) -> Panel {
     let frame = [0.5, 0.5, 1.0, 1.0];
     let Some(first) = h.first() else {
         return message("invariants", "invariants", frame, "no record yet".into());
@@ -265,22 +302,32 @@ fn invariants(h: &History) -> Panel {
                 .collect()
         })
         .collect();
-    let energy: Vec<(f64, f64)> = match h.energy.first() {
-        Some(&(_, e0)) if e0 != 0.0 => h
-            .energy
-            .iter()
-            .map(|&(t, e)| (t, log10((e - e0).abs() / e0.abs())))
-            .collect(),
-        _ => Vec::new(),
+    let energy = |h: &History| -> Vec<(f64, f64)> {
+        match h.energy.first() {
+            Some(&(_, e0)) if e0 != 0.0 => h
+                .energy
+                .iter()
+                .map(|&(t, e)| (t, log10((e - e0).abs() / e0.abs())))
+                .collect(),
+            _ => Vec::new(),
+        }
     };
+    // The moments are invariants in the plane; a periodic direction keeps
+    // only the circulation.
+    let kept = if domain == Domain::Free { 3 } else { 1 };
     let labels = ["circulation", "linear impulse", "angular impulse"];
     let mut items: Vec<Item> = lines
         .into_iter()
+        .take(kept)
         .zip(labels)
         .enumerate()
         .map(|(k, (points, label))| Item::line(points, k, Some(label.into())))
         .collect();
-    items.extend(Item::marked_line(energy, 3, Some("energy".into())));
+    items.extend(Item::marked_line(energy(h), 3, Some("energy".into())));
+    if let Some(t) = twin {
+        let label = format!("energy, {}", t.scheme.name());
+        items.extend(Item::marked_line(energy(&t.history), 4, Some(label)));
+    }
     let t_max = h.last().map_or(1.0, |s| s.t).max(1e-9);
     Panel {
         id: "invariants",

@@ -130,7 +130,7 @@ impl History {
         self.energy_due(sim) || self.solver_due(sim) || self.live.is_some()
     }
 
-    fn energy_due(&self, sim: &Simulation) -> bool {
+    pub fn energy_due(&self, sim: &Simulation) -> bool {
         !matches!(sim.domain, Domain::Periodic { .. })
             && self
                 .energy_step
@@ -154,10 +154,7 @@ impl History {
         budget_ms: f64,
     ) -> Result<(), String> {
         if self.energy_due(sim) {
-            self.energy_step = Some(sim.steps);
-            if let Some(e) = sim.invariants(true).energy {
-                self.energy.push((sim.time(), e));
-            }
+            self.measure_energy(sim);
             return Ok(());
         }
         if self.live.is_none() && self.solver_due(sim) {
@@ -184,6 +181,27 @@ impl History {
             }
         }
         Ok(())
+    }
+
+    /// The energy now, if it is due.
+    pub fn measure_energy(&mut self, sim: &Simulation) {
+        if !self.energy_due(sim) {
+            return;
+        }
+        self.energy_step = Some(sim.steps);
+        if let Some(e) = sim.invariants(true).energy {
+            self.energy.push((sim.time(), e));
+        }
+    }
+
+    /// |E - E(0)| / |E(0)| at the last reading.
+    pub fn energy_drift(&self) -> Option<f64> {
+        match (self.energy.first(), self.energy.last()) {
+            (Some(a), Some(b)) if a.1 != 0.0 && self.energy.len() > 1 => {
+                Some((b.1 - a.1).abs() / a.1.abs())
+            }
+            _ => None,
+        }
     }
 
     /// A switched solver starts its measurements afresh.

@@ -11,6 +11,7 @@ mod history;
 mod readings;
 mod setup;
 mod solvers;
+mod twin;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
 use crate::choice::Switch;
@@ -94,10 +95,15 @@ const fn remesh_options() -> [(&'static str, &'static str); Kernel::ALL.len() + 
 
 const SOLVER_OPTIONS: [(&str, &str); 4] = with_auto(solver_options());
 const SCHEME_OPTIONS: [(&str, &str); 5] = with_auto(scheme_options());
+const TWIN_OPTIONS: [(&str, &str); 5] = {
+    let mut out = with_auto::<4, 5>(scheme_options());
+    out[0] = ("off", "no twin");
+    out
+};
 const DIFFUSION_OPTIONS: [(&str, &str); 5] = with_auto(Diffusion::OPTIONS);
 const REMESH_OPTIONS: [(&str, &str); Kernel::ALL.len() + 2] = remesh_options();
 
-static PARAMS: [ParamSpec; 22] = [
+static PARAMS: [ParamSpec; 23] = [
     ParamSpec::choice("flow", "flow", "co_rotating", &Preset::OPTIONS)
         .help("Each flow with its known answer shown beside the run."),
     ParamSpec::choice("view", "view", "flow", &View::OPTIONS)
@@ -112,6 +118,8 @@ static PARAMS: [ParamSpec; 22] = [
     ParamSpec::integer("order", "treecode: multipole order p", "4", 1.0, 16.0).live(),
     ParamSpec::choice("scheme", "time scheme", "auto", &SCHEME_OPTIONS)
         .help("dx/dt = u(x) by the schemes of ch.1; try euler against rk4 on one flow."),
+    ParamSpec::choice("twin", "twin with the scheme", "off", &TWIN_OPTIONS)
+        .help("The same flow stepped beside the run with another scheme: its answer and energy drift beside the run's."),
     ParamSpec::number("dt", "time step dt (0 = the flow's own)", "0", 0.0, 2.0).unit("time"),
     ParamSpec::choice("diffusion", "diffusion", "auto", &DIFFUSION_OPTIONS)
         .help("Viscous splitting (notes sec.3): PSE, random walk or core spreading."),
@@ -181,6 +189,8 @@ pub struct Vortex {
     sign: f64,
     /// The solver "auto" means for this flow.
     auto_solver: SolverKind,
+    /// The same flow with another scheme, or why it could not start.
+    twin: Option<Result<twin::Twin, String>>,
     /// Where a drag holds vorticity from, and what the pointer did.
     gesture: Cell<Gesture>,
     held: Option<[f64; 2]>,
@@ -207,6 +217,7 @@ impl Vortex {
             particles: true,
             sign: 1.0,
             auto_solver,
+            twin: twin::Twin::new(p),
             gesture: Cell::new(Gesture::None),
             held: None,
         };
@@ -240,25 +251,30 @@ impl Vortex {
         let Some(sim) = &mut self.sim else {
             return Ok(());
         };
-        let radius = 2.0 * sandbox_core();
-        match self.gesture.replace(Gesture::None) {
+        let gesture = self.gesture.replace(Gesture::None);
+        self.held = match gesture {
             Gesture::None => return Ok(()),
-            Gesture::Drop(at) => {
-                sim.add_blob(at, self.sign * 0.5, sandbox_core())?;
-                self.held = Some(at);
-            }
-            Gesture::Hold(at) => {
-                self.held = Some(at);
-                return Ok(());
-            }
-            Gesture::Move { from, to } => {
-                sim.move_near(from, to, radius)?;
-                self.held = Some(to);
-            }
+            Gesture::Drop(at) | Gesture::Hold(at) | Gesture::Move { to: at, .. } => Some(at),
+        };
+        if !apply(sim, gesture, self.sign)? {
+            return Ok(());
         }
         // A new flow: its invariants are measured from here.
         self.history = History::new(sim);
+        if let Some(Ok(t)) = &mut self.twin {
+            apply(&mut t.sim, gesture, self.sign)?;
+            t.history = History::new(&t.sim);
+        }
         Ok(())
+    }
+}
+
+/// A drop or a move on `sim`; whether the flow changed.
+fn apply(sim: &mut Simulation, gesture: Gesture, sign: f64) -> Result<bool, String> {
+    match gesture {
+        Gesture::None | Gesture::Hold(_) => Ok(false),
+        Gesture::Drop(at) => sim.add_blob(at, sign * 0.5, sandbox_core()).map(|_| true),
+        Gesture::Move { from, to } => sim.move_near(from, to, 2.0 * sandbox_core()).map(|_| true),
     }
 }
 
@@ -275,6 +291,9 @@ impl Scene for Vortex {
         let sim = self.sim.as_mut().ok_or("no flow")?;
         sim.step()?;
         self.history.record(sim);
+        if let Some(Ok(t)) = &mut self.twin {
+            t.step();
+        }
         Ok(())
     }
 
@@ -295,6 +314,11 @@ impl Scene for Vortex {
         if kind != sim.solver_kind() {
             if sim.set_solver(kind).is_err() {
                 return false;
+            }
+            if let Some(Ok(t)) = &mut self.twin {
+                if t.set_solver(kind).is_err() {
+                    return false;
+                }
             }
             self.history.solver_switched();
             self.comparison = None;
@@ -319,6 +343,12 @@ impl Scene for Vortex {
             }
             if self.view == View::Solvers {
                 return None;
+            }
+        }
+        if let Some(Ok(t)) = &mut self.twin {
+            if t.due() {
+                t.measure();
+                return Some(0.5);
             }
         }
         if !self.history.due(sim) {

@@ -21,6 +21,15 @@ pub fn all(s: &Vortex) -> Vec<Observable> {
     out.extend(invariants(sim, &s.history));
     out.extend(cost(sim, &s.history));
     out.extend(remeshing(&s.history));
+    match &s.twin {
+        Some(Ok(t)) => out.extend(t.observables()),
+        Some(Err(why)) => out.push(Observable::new(
+            "twin_status",
+            "the twin scheme",
+            Reading::Missing(why.clone()),
+        )),
+        None => {}
+    }
     out
 }
 
@@ -83,20 +92,27 @@ fn invariants(sim: &Simulation, h: &History) -> Vec<Observable> {
     ];
     if let Some(first) = h.first() {
         let d = drifts(first, now, h.extent);
+        let plane = sim.domain == Domain::Free;
+        let kept = |v: f64| plane.then_some(v);
         out.push(Observable::count(
             "circulation_drift",
             "circulation drift |ΔΣΓ| / Σ|Γ|",
             d[0],
         ));
-        out.push(Observable::count(
+        let why = "not an invariant with a periodic direction";
+        out.push(Observable::maybe(
             "impulse_drift",
             "linear impulse drift / (Σ|Γ| L)",
-            d[1],
+            kept(d[1]),
+            "",
+            why,
         ));
-        out.push(Observable::count(
+        out.push(Observable::maybe(
             "angular_impulse_drift",
             "angular impulse drift / (Σ|Γ| L²)",
-            d[2],
+            kept(d[2]),
+            "",
+            why,
         ));
     }
     let energy_why = match sim.domain {
@@ -105,12 +121,7 @@ fn invariants(sim: &Simulation, h: &History) -> Vec<Observable> {
     };
     let e = h.energy.last().map(|e| e.1);
     out.push(Observable::maybe("energy", "energy E", e, "", energy_why));
-    let drift = match (h.energy.first(), h.energy.last()) {
-        (Some(a), Some(b)) if a.1 != 0.0 && h.energy.len() > 1 => {
-            Some((b.1 - a.1).abs() / a.1.abs())
-        }
-        _ => None,
-    };
+    let drift = h.energy_drift();
     out.push(Observable::maybe(
         "energy_drift",
         "energy drift |ΔE| / |E|",
