@@ -120,8 +120,21 @@ pub const ENERGY_DIRECT_MAX: usize = 4000;
 /// constant times (sum Gamma)^2; the strip: Krasny's periodic kernel), or
 /// None where it is not defined here (the periodic box).
 pub fn energy(p: &Particles, kernel: &Smoothing, domain: Domain) -> Option<f64> {
+    energy_by(p, kernel, domain, ENERGY_DIRECT_MAX)
+}
+
+/// The energy as `energy`, summed directly up to `direct_max` particles in
+/// the plane and by the treecode (default parameters) above: a page that
+/// reads it while the run goes on cannot wait for N^2 / 2 Gaussian
+/// potentials (an exponential integral each).
+pub fn energy_by(
+    p: &Particles,
+    kernel: &Smoothing,
+    domain: Domain,
+    direct_max: usize,
+) -> Option<f64> {
     let psi = match domain {
-        Domain::Free if p.len() <= ENERGY_DIRECT_MAX => {
+        Domain::Free if p.len() <= direct_max => {
             direct_sum(&p.x, &p.gamma, &p.x, kernel, true).potential
         }
         Domain::Free => {

@@ -46,6 +46,10 @@ pub struct SolverSample {
 pub const ENERGY_EVERY: u64 = 25;
 /// Steps between two live measurements of the solver.
 pub const SOLVER_EVERY: u64 = 50;
+/// Up to this many particles the energy is summed over all pairs; above,
+/// by the treecode (theta 0.5, p 4), so a reading costs a frame or two
+/// rather than a second.
+pub const ENERGY_DIRECT_MAX: usize = 1000;
 /// Samples kept at most (then every other one is dropped).
 const KEEP: usize = 4000;
 
@@ -76,7 +80,7 @@ impl History {
         };
         h.record(sim);
         // The energy at t = 0, the reference its drift is measured from.
-        if let Some(e) = sim.invariants(true).energy {
+        if let Some(e) = energy(sim) {
             h.energy.push((0.0, e));
             h.energy_step = Some(0);
         }
@@ -189,7 +193,7 @@ impl History {
             return;
         }
         self.energy_step = Some(sim.steps);
-        if let Some(e) = sim.invariants(true).energy {
+        if let Some(e) = energy(sim) {
             self.energy.push((sim.time(), e));
         }
     }
@@ -228,4 +232,10 @@ fn two_rows(
         .find(|r| r.solver != SolverKind::Direct)
         .cloned();
     (direct, other)
+}
+
+/// The run's energy (None in the periodic box).
+fn energy(sim: &Simulation) -> Option<f64> {
+    let p = &sim.particles;
+    crate::vortex::observables::energy_by(p, &sim.kernel, sim.domain, ENERGY_DIRECT_MAX)
 }

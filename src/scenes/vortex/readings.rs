@@ -117,7 +117,9 @@ fn invariants(sim: &Simulation, h: &History) -> Vec<Observable> {
     }
     let energy_why = match sim.domain {
         Domain::Periodic { .. } => "not defined in the periodic box here",
-        _ => "measured every 25 steps (a sum over all pairs)",
+        _ => {
+            "measured every 25 steps (over all pairs up to 1,000 particles, by the treecode above)"
+        }
     };
     let e = h.energy.last().map(|e| e.1);
     out.push(Observable::maybe("energy", "energy E", e, "", energy_why));
