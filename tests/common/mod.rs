@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 13] = [
+pub const CASES: [Case; 15] = [
     (
         "stability",
         &[
@@ -115,6 +115,20 @@ pub const CASES: [Case; 13] = [
             ("eps", "1e-3"),
         ],
         50,
+    ),
+    // The vortex scene on its libm-only paths (the direct sum, a seeded
+    // random walk); VIC's FFT twiddles come from std, see vortex/mod.rs.
+    ("vortex", &[("flow", "co_rotating")], 40),
+    (
+        "vortex",
+        &[
+            ("flow", "lamb_oseen"),
+            ("solver", "direct"),
+            ("diffusion", "random_walk"),
+            ("h", "0.3"),
+            ("seed", "7"),
+        ],
+        10,
     ),
 ];
 
