@@ -39,9 +39,10 @@ pub fn auto(preset: Preset) -> Auto {
             });
             (Some(0.04), vic(0.04), Some(Scheme::Rk2))
         }
-        // The treecode costs 40 times VIC on the sandbox's blobs.
-        Preset::Sandbox => (None, vic(preset.defaults().spacing), None),
-        Preset::Merger | Preset::Sheet => (None, None, None),
+        // The sandbox keeps the library's treecode: VIC is 40 times
+        // cheaper on its blob but, remeshed every 10 steps, roughens it
+        // into hot spots by t = 3 that the treecode run does not show.
+        Preset::Sandbox | Preset::Merger | Preset::Sheet => (None, None, None),
     };
     Auto {
         h,
