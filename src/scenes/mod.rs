@@ -20,6 +20,7 @@ pub mod roundoff;
 pub mod run;
 pub mod series;
 pub mod stability;
+pub mod vortex;
 
 pub use params::{Kind, ParamSpec, Params, Scale, Value};
 pub use reading::{format_reading, Reading};
@@ -182,7 +183,7 @@ pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 9] = [
+    static SCENES: [SceneSpec; 10] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
@@ -192,6 +193,7 @@ pub fn registry() -> &'static [SceneSpec] {
         mollifiers::SPEC,
         remeshing::SPEC,
         poisson::SPEC,
+        vortex::SPEC,
     ];
     &SCENES
 }
