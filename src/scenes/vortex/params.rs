@@ -102,12 +102,16 @@ pub static PARAMS: [ParamSpec; 23] = [
     ParamSpec::number("theta", "treecode: opening angle θ", "0.5", 0.0, 0.95)
         .live()
         .help("A cell is summed as a multipole if its size / distance < θ."),
-    ParamSpec::integer("order", "treecode: multipole order p", "4", 1.0, 16.0).live(),
+    ParamSpec::integer("order", "treecode: multipole order p", "4", 1.0, 16.0)
+        .live()
+        .help("Terms of each cell's complex multipole expansion; p = 1 is Barnes-Hut's monopole."),
     ParamSpec::choice("scheme", "time scheme", "auto", &SCHEME_OPTIONS)
         .help("dx/dt = u(x) by the schemes of ch.1; try euler against rk4 on one flow."),
     ParamSpec::choice("twin", "twin with the scheme", "off", &TWIN_OPTIONS)
         .help("The same flow stepped beside the run with another scheme: its answer and energy drift beside the run's."),
-    ParamSpec::number("dt", "time step dt (0 = the flow's own)", "0", 0.0, 2.0).unit("time"),
+    ParamSpec::number("dt", "time step dt (0 = the flow's own)", "0", 0.0, 2.0)
+        .unit("time")
+        .help("Each flow has a step its answer is tested at; a larger one shows the scheme's error, or its blow-up."),
     ParamSpec::choice("diffusion", "diffusion", "auto", &DIFFUSION_OPTIONS)
         .help("Viscous splitting (notes sec.3): PSE, random walk or core spreading."),
     ParamSpec::number("nu", "viscosity ν", "0.005", 1e-6, 0.05)
@@ -115,7 +119,8 @@ pub static PARAMS: [ParamSpec; 23] = [
         .help("Used when diffusion is not auto."),
     ParamSpec::choice("remesh", "remeshing kernel", "auto", &REMESH_OPTIONS)
         .help("Particles back onto the lattice every k steps (notes sec.2.3)."),
-    ParamSpec::integer("remesh_every", "remesh every k steps", "10", 1.0, 200.0),
+    ParamSpec::integer("remesh_every", "remesh every k steps", "10", 1.0, 200.0)
+        .help("How often the distorted particles are put back on the lattice (the moments it changes are shown)."),
     ParamSpec::number("h", "lattice spacing h (0 = auto)", "0", 0.0, 0.5)
         .help("The particles' spacing; VIC's mesh has the same."),
     ParamSpec::number("overlap", "blob core ε / h", "1.5", 0.5, 4.0)
@@ -126,7 +131,8 @@ pub static PARAMS: [ParamSpec; 23] = [
         .help("Kirchhoff's ellipse is stable below a/b = 3 (Love 1893)."),
     ParamSpec::number("delta", "sheet: Krasny's δ", "0.25", 0.0, 1.0)
         .help("δ = 0: point vortices, whose sheet forms a singularity near t = 0.375."),
-    ParamSpec::integer("points", "sheet: points N", "400", 8.0, 4000.0),
+    ParamSpec::integer("points", "sheet: points N", "400", 8.0, 4000.0)
+        .help("Point vortices on the sheet; with δ = 0, more points lose accuracy sooner."),
     ParamSpec::choice(
         "blob_sign",
         "sandbox: a tap drops",
@@ -134,8 +140,15 @@ pub static PARAMS: [ParamSpec; 23] = [
         &Sign::OPTIONS,
     )
     .help("Tap the field to drop a Gaussian blob; drag to move the vorticity you hold."),
-    ParamSpec::number("blob_x", "sandbox: last tap x", "0", -10.0, 10.0).live(),
-    ParamSpec::number("blob_y", "sandbox: last tap y", "0", -10.0, 10.0).live(),
-    ParamSpec::switch("particles", "draw the particles", Switch::On).live(),
-    ParamSpec::integer("seed", "random walk: seed", "1", 0.0, 1e9),
+    ParamSpec::number("blob_x", "sandbox: last tap x", "0", -10.0, 10.0)
+        .live()
+        .help("The point of the last tap on the sandbox field (a tap sets it)."),
+    ParamSpec::number("blob_y", "sandbox: last tap y", "0", -10.0, 10.0)
+        .live()
+        .help("The point of the last tap on the sandbox field (a tap sets it)."),
+    ParamSpec::switch("particles", "draw the particles", Switch::On)
+        .live()
+        .help("The particles as dots coloured by circulation, over the vorticity field."),
+    ParamSpec::integer("seed", "random walk: seed", "1", 0.0, 1e9)
+        .help("The random walk's seed: the same seed, the same run."),
 ];

@@ -4,6 +4,7 @@
 //! "Vortex methods"). A setting that cannot run is named with the
 //! library's reason, so `settle` can set it back and say so.
 
+use super::super::params::format_number;
 use super::super::Params;
 use crate::kernels::Kernel;
 use crate::vortex::Diffusion;
@@ -57,6 +58,30 @@ pub fn auto(preset: Preset) -> Auto {
 pub struct Fault {
     pub param: &'static str,
     pub message: String,
+}
+
+/// Particles a page may start with: the flows' own stay below 8,000 (the
+/// merger grows to 9,000 by remeshing); a finer h would hold a frame for
+/// seconds (h = 0.006 on Kirchhoff's ellipse took 16 s to open, found by
+/// tests/fuzz.rs).
+pub const MAX_START_PARTICLES: usize = 20_000;
+
+/// A spacing so fine the lattice would hold more than
+/// [`MAX_START_PARTICLES`] is widened to fit, with a note.
+fn within_budget(p: &mut Params) -> Option<String> {
+    let preset = p.pick::<Preset>("flow");
+    let n = flow(p).ok()?.particles.len();
+    if n <= MAX_START_PARTICLES {
+        return None;
+    }
+    let h = spacing(p, preset);
+    let wider = (h * (n as f64 / MAX_START_PARTICLES as f64).sqrt() * 1.02).min(0.5);
+    p.correct("h", wider);
+    Some(format!(
+        "h = {} would start {n} particles (at most {MAX_START_PARTICLES} on a page); set to {}",
+        format_number(h),
+        format_number(p.number("h"))
+    ))
 }
 
 /// The lattice spacing the flow uses (auto or the parameter).
@@ -175,7 +200,7 @@ pub fn simulation(p: &Params) -> Result<(Simulation, SolverKind), Fault> {
 /// Sets back to its default each setting that stops the run, saying why
 /// (at most one pass per parameter).
 pub fn settle(p: &mut Params) -> Vec<String> {
-    let mut notes = Vec::new();
+    let mut notes: Vec<String> = within_budget(p).into_iter().collect();
     for _ in 0..p.specs().len() {
         let Err(fault) = simulation(p) else { break };
         let Some(spec) = p.specs().iter().find(|s| s.name == fault.param) else {
