@@ -19,46 +19,17 @@ pub const OVERLAP_RANGE: (f64, f64) = (0.25, 4.0);
 /// Random-walk particles at most.
 pub const MAX_WALKERS: usize = 4_000_000;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Method {
-    /// Particle strength exchange (sec.3.2).
-    Pse,
-    /// The hybrid particle-mesh Laplacian (sec.3.3).
-    ParticleMesh,
-    /// The smoothed-particle Laplacian w * lap zeta (end of sec.3.2).
-    Sph,
-    /// Chorin's random walk.
-    RandomWalk,
-}
-
-impl Method {
-    pub const ALL: [Method; 4] = [
-        Method::Pse,
-        Method::ParticleMesh,
-        Method::Sph,
-        Method::RandomWalk,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Pse => "pse",
-            Method::ParticleMesh => "particle_mesh",
-            Method::Sph => "sph",
-            Method::RandomWalk => "random_walk",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Method::Pse => "particle strength exchange",
-            Method::ParticleMesh => "particle-mesh (M4', 5-point stencil)",
-            Method::Sph => "SPH Laplacian (w * lap zeta)",
-            Method::RandomWalk => "random walk (Chorin)",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<Method> {
-        Method::ALL.into_iter().find(|m| m.name() == name)
+crate::choice_enum! {
+    /// The four ways of solving dc/dt = nu lap c on particles.
+    pub enum Method {
+        /// Particle strength exchange (sec.3.2).
+        Pse = ("pse", "particle strength exchange"),
+        /// The hybrid particle-mesh Laplacian (sec.3.3).
+        ParticleMesh = ("particle_mesh", "particle-mesh (M4', 5-point stencil)"),
+        /// The smoothed-particle Laplacian w * lap zeta (end of sec.3.2).
+        Sph = ("sph", "SPH Laplacian (w * lap zeta)"),
+        /// Chorin's random walk.
+        RandomWalk = ("random_walk", "random walk (Chorin)"),
     }
 }
 

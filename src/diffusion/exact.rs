@@ -40,16 +40,39 @@ pub enum Problem {
     },
 }
 
+crate::choice_enum! {
+    /// The problems by name (each in unit mass and unit length).
+    pub enum ProblemKind {
+        Gaussian = ("gaussian", "Gaussian (spreading Gaussian)"),
+        Point = ("point", "point source (heat kernel)"),
+        Step = ("step", "step (top hat, erf edges)"),
+        LambOseen = ("lamb_oseen", "Lamb-Oseen vortex (2-D)"),
+    }
+}
+
 impl Problem {
-    pub const NAMES: [&'static str; 4] = ["gaussian", "point", "step", "lamb_oseen"];
+    pub const NAMES: [&'static str; 4] = {
+        let mut out = [""; 4];
+        let mut i = 0;
+        while i < 4 {
+            out[i] = ProblemKind::ALL[i].name();
+            i += 1;
+        }
+        out
+    };
+
+    /// Which problem this is.
+    pub fn kind(&self) -> ProblemKind {
+        match self {
+            Problem::Gaussian { .. } => ProblemKind::Gaussian,
+            Problem::Point { .. } => ProblemKind::Point,
+            Problem::Step { .. } => ProblemKind::Step,
+            Problem::LambOseen { .. } => ProblemKind::LambOseen,
+        }
+    }
 
     pub fn name(&self) -> &'static str {
-        match self {
-            Problem::Gaussian { .. } => "gaussian",
-            Problem::Point { .. } => "point",
-            Problem::Step { .. } => "step",
-            Problem::LambOseen { .. } => "lamb_oseen",
-        }
+        self.kind().name()
     }
 
     /// The problem called `name` in `dim` dimensions with unit mass and unit
@@ -202,7 +225,7 @@ impl Problem {
 }
 
 /// M (pi a2)^(-d/2) e^(-r2/a2).
-fn gaussian(d: usize, mass: f64, a2: f64, r2: f64) -> f64 {
+pub(super) fn gaussian(d: usize, mass: f64, a2: f64, r2: f64) -> f64 {
     mass * libm::pow(PI * a2, -(d as f64) / 2.0) * libm::exp(-r2 / a2)
 }
 

@@ -31,7 +31,7 @@ impl Scheme {
     pub const ALL: [Scheme; 3] = [Scheme::Euler, Scheme::Rk2, Scheme::Rk4];
 
     /// The same scheme in the stability module (its name, label, polynomial).
-    pub fn stability(self) -> stability::Scheme {
+    pub const fn stability(self) -> stability::Scheme {
         match self {
             Scheme::Euler => stability::Scheme::ExplicitEuler,
             Scheme::Rk2 => stability::Scheme::Rk2,
@@ -39,13 +39,21 @@ impl Scheme {
         }
     }
 
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         self.stability().name()
     }
 
-    pub fn label(self) -> &'static str {
+    pub const fn label(self) -> &'static str {
         self.stability().label()
     }
+
+    /// `(name, label)` of each scheme, from the catalogue, for a parameter.
+    pub const OPTIONS: [(&'static str, &'static str); 3] =
+        crate::integrators::catalogue::options([
+            Scheme::Euler.stability(),
+            Scheme::Rk2.stability(),
+            Scheme::Rk4.stability(),
+        ]);
 
     pub fn from_name(name: &str) -> Option<Scheme> {
         Scheme::ALL.into_iter().find(|s| s.name() == name)
@@ -73,6 +81,18 @@ impl Scheme {
         let locus = boundary_locus(&cp, LOCUS_SAMPLES);
         // Every explicit scheme's region is bounded; 2 is Euler's exact value.
         real_axis_intercept(&cp, &locus).map_or(2.0, |z| -z)
+    }
+}
+
+impl crate::choice::Choice for Scheme {
+    fn all() -> &'static [Self] {
+        &Scheme::ALL
+    }
+    fn name(self) -> &'static str {
+        Scheme::name(self)
+    }
+    fn label(self) -> &'static str {
+        Scheme::label(self)
     }
 }
 

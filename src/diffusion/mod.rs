@@ -18,9 +18,11 @@
 //! makes one from a [`Config`].
 
 pub mod build;
+pub mod derivatives;
 pub mod exact;
 pub mod explicit;
 pub mod kernel;
+pub mod lanczos;
 pub mod neighbours;
 pub mod norms;
 pub mod particle_mesh;
@@ -32,7 +34,7 @@ pub mod sph;
 pub mod state;
 
 pub use build::{build, Config, Method};
-pub use exact::Problem;
+pub use exact::{Problem, ProblemKind};
 pub use explicit::Scheme;
 pub use kernel::Gaussian;
 pub use neighbours::CellList;

@@ -25,6 +25,17 @@ pub fn relative_max(values: &[f64], exact: &[f64]) -> Option<f64> {
     (den > 0.0 && num.is_finite()).then(|| num / den)
 }
 
+/// sqrt(sum V c^2).
+pub fn l2(volumes: &[f64], values: &[f64]) -> f64 {
+    libm::sqrt(
+        volumes
+            .iter()
+            .zip(values)
+            .map(|(v, c)| v * c * c)
+            .sum::<f64>(),
+    )
+}
+
 /// sum Gamma.
 pub fn mass(gamma: &[f64]) -> f64 {
     gamma.iter().sum()

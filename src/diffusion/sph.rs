@@ -21,38 +21,12 @@ use super::neighbours::CellList;
 use super::particles::{ParticleSet, Point};
 use super::{Cost, Laplacian};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum GradientForm {
-    Raw,
-    Difference,
-    Corrected,
-}
-
-impl GradientForm {
-    pub const ALL: [GradientForm; 3] = [
-        GradientForm::Raw,
-        GradientForm::Difference,
-        GradientForm::Corrected,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            GradientForm::Raw => "raw",
-            GradientForm::Difference => "difference",
-            GradientForm::Corrected => "corrected",
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            GradientForm::Raw => "raw (eq. 57)",
-            GradientForm::Difference => "difference (eq. 59)",
-            GradientForm::Corrected => "corrected (Bonet & Lok)",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<GradientForm> {
-        GradientForm::ALL.into_iter().find(|f| f.name() == name)
+crate::choice_enum! {
+    /// The three discretisations of the smoothed gradient.
+    pub enum GradientForm {
+        Raw = ("raw", "raw (eq. 57)"),
+        Difference = ("difference", "difference (eq. 59)"),
+        Corrected = ("corrected", "corrected (Bonet & Lok)"),
     }
 }
 
@@ -135,6 +109,26 @@ fn solve(dim: usize, m: &[[f64; 2]; 2], b: Point) -> Option<Point> {
     ])
 }
 
+/// The smoothed field at the particles, c_eps(x_i) = sum_j V_j c_j
+/// zeta_eps(x_i - x_j) with the self term (eq. 45 evaluated where the
+/// particles are): what the derivatives above differentiate.
+pub fn smoothed(set: &ParticleSet, c: &[f64], eps: f64, cutoff: f64) -> Result<Vec<f64>, String> {
+    if c.len() != set.len() {
+        return Err(format!("{} values for {} particles", c.len(), set.len()));
+    }
+    let kernel = Gaussian::new(set.dim, eps)?;
+    let cells = CellList::new(set, kernel.reach(check_cutoff(cutoff)?))?;
+    let v = &set.volume;
+    let peak = kernel.zeta(0.0);
+    let mut out: Vec<f64> = c.iter().zip(v).map(|(c, v)| peak * v * c).collect();
+    cells.for_each_pair(set, |i, j, _, r2| {
+        let z = kernel.zeta(r2);
+        out[i] += z * v[j] * c[j];
+        out[j] += z * v[i] * c[i];
+    });
+    Ok(out)
+}
+
 /// The notes' non-conservative alternative to PSE (end of sec.3.2):
 /// lap c_i = sum_j V_j c_j lap zeta_eps(x_i - x_j), the self term included,
 /// so out_i = V_i sum_j Gamma_j lap zeta_eps(x_i - x_j). On disordered
@@ -146,6 +140,8 @@ pub struct SmoothedLaplacian {
     pairs: Vec<(u32, u32)>,
     weight: Vec<f64>,
     self_weight: f64,
+    /// Gershgorin's bound on the spectral radius: max_i V_i sum_j |w_ij|.
+    bound: f64,
 }
 
 impl SmoothedLaplacian {
@@ -154,15 +150,26 @@ impl SmoothedLaplacian {
         let cells = CellList::new(set, kernel.reach(check_cutoff(cutoff)?))?;
         let mut pairs = Vec::new();
         let mut weight = Vec::new();
+        let self_weight = kernel.laplacian_zeta(0.0);
+        let mut row = vec![self_weight.abs(); set.len()];
         cells.for_each_pair(set, |i, j, _, r2| {
+            let w = kernel.laplacian_zeta(r2);
             pairs.push((i as u32, j as u32));
-            weight.push(kernel.laplacian_zeta(r2));
+            weight.push(w);
+            row[i] += w.abs();
+            row[j] += w.abs();
         });
+        let bound = row
+            .iter()
+            .zip(&set.volume)
+            .map(|(r, v)| r * v)
+            .fold(0.0, f64::max);
         Ok(SmoothedLaplacian {
             volume: set.volume.clone(),
             pairs,
             weight,
-            self_weight: kernel.laplacian_zeta(0.0),
+            self_weight,
+            bound,
         })
     }
 }
@@ -199,6 +206,11 @@ impl Laplacian for SmoothedLaplacian {
             kernel_evaluations: 1.0 + 2.0 * self.pairs.len() as f64 / self.len().max(1) as f64,
             ..Cost::default()
         }
+    }
+
+    /// Gershgorin's discs of the matrix V W (the operator is V W Gamma).
+    fn spectral_bound(&self) -> Option<f64> {
+        Some(self.bound)
     }
 }
 
@@ -239,6 +251,36 @@ mod tests {
         assert!(d.values.iter().all(|v| v == &[0.0, 0.0]));
         let r = gradient(&set, &one, 0.15, 4.0, GradientForm::Raw).expect("valid");
         assert!(r.values.iter().any(|v| v[0].abs() > 0.1));
+    }
+
+    #[test]
+    fn smoothed_constant_and_the_sph_laplacians_bound() {
+        // On a periodic lattice the smoothed constant is the constant up to
+        // the aliases of Poisson summation: per axis the lattice sum of the
+        // 1-D Gaussian is at most 1 + a, a = 2 sum_m e^(-(pi m eps / h)^2),
+        // so in 2-D the error is at most (1 + a)^2 - 1, reached at a node.
+        let set = ParticleSet::lattice(2, 24, 0.1, true).expect("valid");
+        let one = vec![1.0; set.len()];
+        for overlap in [1.0, 0.5] {
+            let s = smoothed(&set, &one, overlap * 0.1, 4.0).expect("valid");
+            let a: f64 = (1..4)
+                .map(|m| 2.0 * libm::exp(-(std::f64::consts::PI * overlap * m as f64).powi(2)))
+                .sum();
+            let alias = (1.0 + a) * (1.0 + a) - 1.0;
+            let worst = s.iter().map(|v| (v - 1.0).abs()).fold(0.0, f64::max);
+            // The aliases are the whole error: it is their size, no less.
+            assert!(
+                worst <= alias * (1.0 + 1e-9) && worst > 0.99 * alias,
+                "eps/h {overlap}: {worst} {alias}"
+            );
+        }
+        assert!(smoothed(&set, &one[1..], 0.1, 4.0).is_err());
+        // Gershgorin's bound holds the power iteration's radius.
+        let jittered = set.jittered(0.5, 3).expect("valid");
+        let mut op = SmoothedLaplacian::new(&jittered, 0.1, 4.0).expect("valid");
+        let bound = op.spectral_bound().expect("a bound");
+        let radius = crate::diffusion::power_iteration(&mut op, 500, 1e-10, 1).radius;
+        assert!(radius <= bound && radius > 0.2 * bound, "{radius} {bound}");
     }
 
     #[test]

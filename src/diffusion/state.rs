@@ -5,6 +5,7 @@
 
 use super::exact::Problem;
 use super::explicit::{Scheme, Stepper};
+use super::lanczos::Lanczos;
 use super::norms;
 use super::particles::{ParticleSet, Point};
 use super::spectrum::{PowerIteration, Spectrum};
@@ -122,6 +123,18 @@ pub trait DiffusionMethod {
         let _ = iterations;
         None
     }
+    /// Carries the Lanczos process up to `steps` further (at most `max` in
+    /// all) and returns the Ritz values of the operator so far: a sample
+    /// of its spectrum, in increasing order. None without an operator.
+    fn refine_ritz(&mut self, steps: usize, max: usize) -> Option<Vec<f64>> {
+        let _ = (steps, max);
+        None
+    }
+    /// ||c|| = sqrt(sum V c^2) over the samples.
+    fn field_norm(&self) -> f64 {
+        let s = self.samples();
+        norms::l2(&s.volume, &s.value)
+    }
     /// The relative L2 error against `problem` now.
     fn error(&self, problem: &Problem) -> Option<f64> {
         self.samples().relative_l2(problem, self.time(), self.nu())
@@ -138,6 +151,7 @@ pub struct Deterministic {
     norm0: f64,
     m2_start: f64,
     power: Option<PowerIteration>,
+    lanczos: Option<Lanczos>,
 }
 
 impl Deterministic {
@@ -166,6 +180,7 @@ impl Deterministic {
             norm0: 0.0,
             m2_start: 0.0,
             power: None,
+            lanczos: None,
         };
         d.norm0 = d.norm();
         d.m2_start = d.second_moment();
@@ -307,5 +322,16 @@ impl DiffusionMethod for Deterministic {
 
     fn refine_spectrum(&mut self, iterations: usize) -> Option<Spectrum> {
         Some(self.advance_spectrum(iterations))
+    }
+
+    fn refine_ritz(&mut self, steps: usize, max: usize) -> Option<Vec<f64>> {
+        let op = self.op.as_mut();
+        let lanczos = self.lanczos.get_or_insert_with(|| Lanczos::new(op, 2));
+        lanczos.advance(op, steps, max);
+        Some(lanczos.ritz_values())
+    }
+
+    fn field_norm(&self) -> f64 {
+        self.norm()
     }
 }
