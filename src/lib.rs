@@ -20,6 +20,7 @@ pub mod render;
 pub mod roundoff;
 pub mod scenes;
 pub mod stability;
+pub mod vortex;
 pub mod work;
 
 #[cfg(target_arch = "wasm32")]

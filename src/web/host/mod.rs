@@ -54,6 +54,8 @@ pub struct Host {
     alive: bool,
     /// The page's state listeners (`SceneHandle::onState`).
     listeners: Vec<js_sys::Function>,
+    /// When the live description was last updated (ms).
+    last_described: f64,
 }
 
 pub type Shared = Rc<RefCell<Host>>;
@@ -84,6 +86,7 @@ pub fn mount_with(root: &web_sys::Element, req: SceneRequest, ids: Ids) -> Share
         ids: ids.clone(),
         alive: true,
         listeners: Vec::new(),
+        last_described: f64::NEG_INFINITY,
     }));
     let weak = Rc::downgrade(&host);
     let changed = move |name: &str, raw: String| {
@@ -125,7 +128,7 @@ impl Host {
     pub fn command(&mut self, command: Command) -> Outcome {
         let set = matches!(
             command,
-            Command::Set(_) | Command::Drag { .. } | Command::Speed(_)
+            Command::Set(_) | Command::Press { .. } | Command::Drag { .. } | Command::Speed(_)
         );
         let reset = command == Command::Reset;
         let out = self.session.apply(command);
@@ -236,6 +239,7 @@ impl Host {
             self.costs.1 = 0.9 * self.costs.1 + 0.1 * (now() - begin);
             self.post_state(now());
         }
+        self.describe();
     }
 }
 
