@@ -32,6 +32,7 @@ pub mod random_walk;
 pub mod spectrum;
 pub mod sph;
 pub mod state;
+pub mod sweep;
 
 pub use build::{build, Config, Method};
 pub use exact::{Problem, ProblemKind};
