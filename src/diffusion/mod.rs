@@ -29,6 +29,7 @@ pub mod particle_mesh;
 pub mod particles;
 pub mod pse;
 pub mod random_walk;
+pub mod side_by_side;
 pub mod spectrum;
 pub mod sph;
 pub mod state;

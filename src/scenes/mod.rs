@@ -6,6 +6,7 @@
 //! backend-free description that [`crate::render`] draws). Nobody outside a
 //! scene's module re-implements any of it.
 
+pub mod diffusion;
 pub mod integrators;
 mod lj;
 pub mod lyapunov;
@@ -172,7 +173,7 @@ pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 8] = [
+    static SCENES: [SceneSpec; 9] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
@@ -181,6 +182,7 @@ pub fn registry() -> &'static [SceneSpec] {
         lyapunov::SPEC,
         mollifiers::SPEC,
         remeshing::SPEC,
+        diffusion::SPEC,
     ];
     &SCENES
 }

@@ -1,0 +1,320 @@
+//! Scene `diffusion`: derivatives on particles and dc/dt = nu lap c (notes
+//! ch.2 sec.3): PSE, the particle-mesh Laplacian, the SPH Laplacian and
+//! the random walk run side by side against the exact solution, and the
+//! sweeps that show where each breaks (overlap eps/h, the walk's N^-1/2,
+//! cost against error, the SPH gradient's three forms against disorder).
+//! The numerics are `diffusion` (`side_by_side`, `sweep`).
+
+mod figure;
+mod readings;
+mod sweep_figure;
+
+use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
+use crate::choice_enum;
+use crate::diffusion::build::{Config, Method, OVERLAP_RANGE};
+use crate::diffusion::side_by_side::SideBySide;
+use crate::diffusion::sweep::cost::CostSweep;
+use crate::diffusion::sweep::gradient::GradientSweep;
+use crate::diffusion::sweep::noise::NoiseSweep;
+use crate::diffusion::sweep::overlap::OverlapSweep;
+use crate::diffusion::sweep::{core_doubling_time, estimated_pairs, MAX_PAIRS};
+use crate::diffusion::{Problem, ProblemKind, Scheme, Spectrum};
+use crate::render::Figure;
+use crate::work::{slice, Sliced};
+
+choice_enum! {
+    /// What the figure shows.
+    pub enum View {
+        Fields = ("fields", "the four methods against the exact solution"),
+        Overlap = ("overlap", "error against the overlap eps/h"),
+        Noise = ("noise", "the random walk's noise against N"),
+        Cost = ("cost", "error against measured cost"),
+        Gradient = ("gradient", "SPH gradients against disorder"),
+    }
+}
+
+choice_enum! {
+    /// One or two space dimensions.
+    pub enum Dimension {
+        One = ("1", "one dimension"),
+        Two = ("2", "two dimensions"),
+    }
+}
+
+/// The viscosity: times are in units of a0^2 / nu.
+pub const NU: f64 = 1.0;
+/// The particles cover |x_k| <= HALF_WIDTH a0.
+pub const HALF_WIDTH: f64 = 6.0;
+/// Power iterations per piece of background work (the step limit).
+const POWER_CHUNK: usize = 50;
+
+static PARAMS: [ParamSpec; 11] = [
+    ParamSpec::choice("view", "view", "fields", &View::OPTIONS)
+        .help("The four methods in time, or one of the sweeps (computed in the background)."),
+    ParamSpec::choice("method", "method shown", "pse", &Method::OPTIONS)
+        .help("The method whose particles and error are drawn; all four run and their L2 errors are compared."),
+    ParamSpec::choice("problem", "problem", "lamb_oseen", &ProblemKind::OPTIONS)
+        .help("The initial field; each has an exact solution (the Lamb-Oseen vortex is 2-D)."),
+    ParamSpec::choice("dimension", "dimension", "2", &Dimension::OPTIONS)
+        .help("1-D or 2-D (the Lamb-Oseen vortex needs 2)."),
+    ParamSpec::number("h", "particle spacing h", "0.2", 0.01, 0.5)
+        .log()
+        .unit("a0")
+        .help("The lattice spacing (also the mesh spacing of the particle-mesh method)."),
+    ParamSpec::number("overlap", "overlap eps/h", "1", OVERLAP_RANGE.0, OVERLAP_RANGE.1)
+        .log()
+        .help("The core eps of PSE and SPH in spacings: accurate at 1 and above, broken below."),
+    ParamSpec::number("courant", "step ν Δt / ε²", "0.2", 0.01, 2.0)
+        .log()
+        .help("The time step in units of eps^2 / nu; explicit PSE is stable below about 0.7 with RK4."),
+    ParamSpec::choice("scheme", "time scheme", "rk4", &Scheme::OPTIONS)
+        .help("The explicit scheme stepping PSE, the mesh and SPH."),
+    ParamSpec::integer("walkers", "random walk: walkers N", "10000", 10.0, 1e6)
+        .log()
+        .help("Walkers of Chorin's random walk: its noise falls as N^(-1/2)."),
+    ParamSpec::integer("seed", "seed", "1", 0.0, 1e9)
+        .help("Seed of the walk and of the jitter: the same seed, the same run."),
+    ParamSpec::number("disorder", "disorder", "0", 0.0, 0.5)
+        .help("Jitter of the particles in spacings (SPH's gradient forms differ once it is not 0)."),
+];
+
+pub const SPEC: SceneSpec = SceneSpec {
+    name: "diffusion",
+    title: "Diffusion on particles",
+    lesson: "PSE, the particle-mesh Laplacian, the SPH Laplacian and the random walk against the exact heat kernel and Lamb-Oseen vortex: overlap, noise, stability and cost.",
+    try_this: "Press Play and compare the four L2 errors; then lower overlap eps/h below 1 and watch PSE and SPH break, raise ν Δt/ε² past the step limit the readouts give, or open the noise view and halve the walk's error with four times the walkers.",
+    units: "Lengths in a0 (the initial core), time in a0²/ν (ν = 1); errors are relative L2 errors over the particles.",
+    notes: "ch.2 sec.3",
+    params: &PARAMS,
+    thumbnail: (20, 2),
+    speed: 1,
+    settle,
+    build: |p| Box::new(Diffusion::new(p)),
+};
+
+/// The Lamb-Oseen vortex is 2-D; a 2-D spacing so fine that PSE's pairs
+/// would not fit is widened, with a note.
+fn settle(p: &mut Params) -> Vec<String> {
+    let mut notes = Vec::new();
+    let kind = p.pick::<ProblemKind>("problem");
+    if kind == ProblemKind::LambOseen && p.pick::<Dimension>("dimension") == Dimension::One {
+        p.correct_choice("dimension", Dimension::Two.name());
+        notes.push("the Lamb-Oseen vortex is two-dimensional; dimension set to 2".into());
+    }
+    let config = config(p);
+    let pairs = estimated_pairs(&config);
+    if pairs > MAX_PAIRS {
+        let h = config.h * libm::sqrt(pairs / MAX_PAIRS) * 1.01;
+        p.correct("h", h);
+        notes.push(format!(
+            "h = {} with eps/h = {} in {}-D would hold {pairs:.2e} kernel pairs (at most {MAX_PAIRS:.0e}); h set to {h:.4}",
+            config.h,
+            config.overlap,
+            config.problem.dim()
+        ));
+    }
+    notes
+}
+
+/// The library's configuration for the scene's values.
+pub fn config(p: &Params) -> Config {
+    let dim = match p.pick::<Dimension>("dimension") {
+        Dimension::One => 1,
+        Dimension::Two => 2,
+    };
+    let kind = p.pick::<ProblemKind>("problem");
+    let problem = Problem::from_name(kind.name(), dim).unwrap_or(Problem::LambOseen {
+        circulation: 1.0,
+        a0: 1.0,
+    });
+    let (h, overlap) = (p.number("h"), p.number("overlap"));
+    let eps = overlap * h;
+    Config {
+        problem,
+        method: p.pick::<Method>("method"),
+        scheme: p.pick::<Scheme>("scheme"),
+        nu: NU,
+        dt: p.number("courant") * eps * eps / NU,
+        h,
+        half_width: HALF_WIDTH,
+        overlap,
+        disorder: p.number("disorder"),
+        seed: p.number("seed") as u64,
+        walkers: p.number("walkers") as usize,
+        ..Config::default()
+    }
+}
+
+/// The background sweep of a view.
+pub enum Sweep {
+    None,
+    Overlap(Box<OverlapSweep>),
+    Noise(Box<NoiseSweep>),
+    Cost(Box<CostSweep>),
+    Gradient(Box<GradientSweep>),
+}
+
+impl Sweep {
+    fn new(view: View, config: &Config) -> Result<Sweep, String> {
+        let t_end = core_doubling_time(config.nu);
+        Ok(match view {
+            View::Fields => Sweep::None,
+            View::Overlap => Sweep::Overlap(Box::new(OverlapSweep::new(*config, t_end))),
+            View::Noise => {
+                let set = config.particles()?;
+                Sweep::Noise(Box::new(NoiseSweep::new(
+                    config.problem,
+                    config.nu,
+                    t_end,
+                    config.sampling_mesh(&set),
+                    config.seed,
+                )))
+            }
+            View::Cost => Sweep::Cost(Box::new(CostSweep::new(*config, t_end))),
+            View::Gradient => Sweep::Gradient(Box::new(GradientSweep::new(*config, t_end))),
+        })
+    }
+
+    fn sliced(&mut self) -> Option<&mut dyn Sliced> {
+        match self {
+            Sweep::None => None,
+            Sweep::Overlap(s) => Some(s.as_mut()),
+            Sweep::Noise(s) => Some(s.as_mut()),
+            Sweep::Cost(s) => Some(s.as_mut()),
+            Sweep::Gradient(s) => Some(s.as_mut()),
+        }
+    }
+}
+
+pub struct Diffusion {
+    view: View,
+    config: Config,
+    runs: SideBySide,
+    sweep: Sweep,
+    /// Why the view's sweep could not start, if it could not.
+    sweep_failure: Option<String>,
+    /// The power iteration's estimate for the shown method so far.
+    spectrum: Option<Spectrum>,
+    /// Sum Gamma of the shown method at t = 0.
+    initial_mass: f64,
+}
+
+impl Diffusion {
+    pub fn new(p: &Params) -> Self {
+        let view = p.pick::<View>("view");
+        let config = config(p);
+        let runs = SideBySide::new(&config);
+        let (sweep, sweep_failure) = match Sweep::new(view, &config) {
+            Ok(s) => (s, None),
+            Err(e) => (Sweep::None, Some(e)),
+        };
+        let initial_mass = runs
+            .lane(config.method)
+            .run
+            .as_ref()
+            .map_or(f64::NAN, |r| r.mass());
+        Diffusion {
+            view,
+            config,
+            runs,
+            sweep,
+            sweep_failure,
+            spectrum: None,
+            initial_mass,
+        }
+    }
+
+    /// The core eps = overlap h.
+    pub fn eps(&self) -> f64 {
+        self.config.eps()
+    }
+
+    /// nu dt / eps^2 of the shown method's step limit, once estimated.
+    pub fn courant_limit(&self) -> Option<f64> {
+        let s = self.spectrum?;
+        let eps = self.eps();
+        Some(NU * s.step_limit(self.config.scheme, NU) / (eps * eps))
+    }
+
+    /// More power iterations on the shown method, while it needs them.
+    fn refine_limit(&mut self) -> Option<f64> {
+        let lane = self.runs.lane_mut(self.config.method);
+        let run = lane.run.as_mut()?;
+        let done = self.spectrum.is_some_and(|s| {
+            s.iterations >= crate::diffusion::state::SPECTRUM_ITERATIONS || s.residual < 1e-8
+        });
+        if done {
+            return None;
+        }
+        self.spectrum = run.refine_spectrum(POWER_CHUNK);
+        let s = self.spectrum?;
+        Some(s.iterations as f64 / crate::diffusion::state::SPECTRUM_ITERATIONS as f64)
+    }
+}
+
+impl Scene for Diffusion {
+    fn step(&mut self) -> Result<(), String> {
+        if self.view != View::Fields {
+            return Ok(());
+        }
+        self.runs.step();
+        let lane = self.runs.lane(self.config.method);
+        match &lane.failure {
+            None => Ok(()),
+            Some(f) if f.step == 0 => Err(format!(
+                "{} could not start: {}",
+                lane.method.name(),
+                f.reason
+            )),
+            Some(f) => Err(format!("{}: {}", lane.method.name(), f.reason)),
+        }
+    }
+
+    fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
+        match self.sweep.sliced() {
+            Some(s) => slice(s, clock, budget_ms),
+            None if self.view == View::Fields => self.refine_limit(),
+            None => None,
+        }
+    }
+
+    fn work_label(&self) -> &'static str {
+        match self.view {
+            View::Fields => "estimating the step limit (power iteration)",
+            View::Overlap => "running PSE and SPH at each overlap eps/h",
+            View::Noise => "running the random walk at each N",
+            View::Cost => "running and timing each method at each resolution",
+            View::Gradient => "computing the gradients at each disorder",
+        }
+    }
+
+    fn still(&self) -> Option<&'static str> {
+        match self.view {
+            View::Fields => None,
+            _ => Some("a sweep's runs are computed in the background, not stepped"),
+        }
+    }
+
+    fn inactive(&self) -> Vec<(&'static str, &'static str)> {
+        readings::inactive(self)
+    }
+
+    fn observables(&self) -> Vec<Observable> {
+        readings::observables(self)
+    }
+
+    fn series(&self) -> Vec<Series> {
+        readings::series(self)
+    }
+
+    fn figure(&self) -> Figure {
+        match self.view {
+            View::Fields => figure::build(self),
+            _ => sweep_figure::build(self),
+        }
+    }
+
+    fn describe(&self) -> Option<String> {
+        readings::describe(self)
+    }
+}
