@@ -258,16 +258,25 @@ impl Scene for Diffusion {
             return Ok(());
         }
         self.runs.step();
-        let lane = self.runs.lane(self.config.method);
-        match &lane.failure {
-            None => Ok(()),
-            Some(f) if f.step == 0 => Err(format!(
-                "{} could not start: {}",
-                lane.method.name(),
-                f.reason
-            )),
-            Some(f) => Err(format!("{}: {}", lane.method.name(), f.reason)),
+        let (eps, dt) = (self.eps(), self.config.dt);
+        let lane = self.runs.lane_mut(self.config.method);
+        let name = lane.method.name();
+        let Some(f) = lane.failure.clone() else {
+            return Ok(());
+        };
+        if f.step == 0 {
+            return Err(format!("{name} could not start: {}", f.reason));
         }
+        // Where the limit is, in the units of the slider.
+        Err(match lane.run.as_mut().and_then(|r| r.step_limit()) {
+            Some(l) => format!(
+                "{name}: {}; here the limit is ν Δt / ε² = {:.3} and the run had {:.3}",
+                f.reason,
+                NU * l.dt / (eps * eps),
+                NU * dt / (eps * eps)
+            ),
+            None => format!("{name}: {}", f.reason),
+        })
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
