@@ -132,3 +132,24 @@ fn values_the_scene_cannot_take_are_corrected_with_a_note() {
         .expect("listed");
     assert!(o.reading.missing().is_some_and(|w| w.contains("t = 0")));
 }
+
+#[test]
+fn the_spectrum_view_puts_the_leftmost_eigenvalue_on_the_scheme_limit_at_the_step_limit() {
+    let mut probe = run_with(&[]);
+    probe.finish_work(&clock());
+    let limit = reading(&probe, "courant_limit").expect("estimated");
+    let z_at = |courant: f64| {
+        let mut run = run_with(&[("view", "spectrum"), ("courant", &format!("{courant}"))]);
+        run.finish_work(&clock());
+        let ritz = reading(&run, "ritz_values").expect("counted");
+        assert!(ritz >= 100.0, "{ritz} Ritz values");
+        (
+            reading(&run, "nu_dt_lambda_max").expect("estimated"),
+            reading(&run, "stable").expect("said"),
+        )
+    };
+    let (z, stable) = z_at(limit);
+    assert!((z / 2.7853 - 1.0).abs() < 1e-3, "nu dt |lambda|max {z} at the limit");
+    assert_eq!(stable, 1.0);
+    assert_eq!(z_at(1.01 * limit).1, 0.0);
+}

@@ -7,6 +7,7 @@
 
 mod figure;
 mod readings;
+mod spectrum_figure;
 mod sweep_figure;
 
 use super::{Observable, ParamSpec, Params, Scene, SceneSpec, Series};
@@ -30,6 +31,7 @@ choice_enum! {
         Noise = ("noise", "the random walk's noise against N"),
         Cost = ("cost", "error against measured cost"),
         Gradient = ("gradient", "SPH gradients against disorder"),
+        Spectrum = ("spectrum", "the operator's spectrum against the stability regions"),
     }
 }
 
@@ -47,6 +49,9 @@ pub const NU: f64 = 1.0;
 pub const HALF_WIDTH: f64 = 6.0;
 /// Power iterations per piece of background work (the step limit).
 const POWER_CHUNK: usize = 50;
+/// Lanczos steps for the spectrum view, in all and per piece.
+const LANCZOS_STEPS: usize = 150;
+const LANCZOS_CHUNK: usize = 10;
 
 static PARAMS: [ParamSpec; 11] = [
     ParamSpec::choice("view", "view", "fields", &View::OPTIONS)
@@ -158,7 +163,7 @@ impl Sweep {
     fn new(view: View, config: &Config) -> Result<Sweep, String> {
         let t_end = core_doubling_time(config.nu);
         Ok(match view {
-            View::Fields => Sweep::None,
+            View::Fields | View::Spectrum => Sweep::None,
             View::Overlap => Sweep::Overlap(Box::new(OverlapSweep::new(*config, t_end))),
             View::Noise => {
                 let set = config.particles()?;
@@ -197,6 +202,9 @@ pub struct Diffusion {
     spectrum: Option<Spectrum>,
     /// Sum Gamma of the shown method at t = 0.
     initial_mass: f64,
+    /// The Lanczos sample of the shown operator's spectrum (spectrum view).
+    ritz: Vec<f64>,
+    lanczos_steps: usize,
 }
 
 impl Diffusion {
@@ -221,6 +229,8 @@ impl Diffusion {
             sweep_failure,
             spectrum: None,
             initial_mass,
+            ritz: Vec::new(),
+            lanczos_steps: 0,
         }
     }
 
@@ -234,6 +244,22 @@ impl Diffusion {
         let s = self.spectrum?;
         let eps = self.eps();
         Some(NU * s.step_limit(self.config.scheme, NU) / (eps * eps))
+    }
+
+    /// Whether the shown method has an operator (all but the random walk).
+    pub fn deterministic(&self) -> bool {
+        self.config.method != Method::RandomWalk
+    }
+
+    /// More Lanczos steps on the shown operator, up to LANCZOS_STEPS.
+    fn refine_ritz(&mut self) -> Option<f64> {
+        if !self.deterministic() || self.lanczos_steps >= LANCZOS_STEPS {
+            return None;
+        }
+        let run = self.runs.lane_mut(self.config.method).run.as_mut()?;
+        self.lanczos_steps += LANCZOS_CHUNK;
+        self.ritz = run.refine_ritz(LANCZOS_CHUNK, LANCZOS_STEPS)?;
+        Some(self.lanczos_steps as f64 / LANCZOS_STEPS as f64)
     }
 
     /// More power iterations on the shown method, while it needs them.
@@ -283,6 +309,10 @@ impl Scene for Diffusion {
         match self.sweep.sliced() {
             Some(s) => slice(s, clock, budget_ms),
             None if self.view == View::Fields => self.refine_limit(),
+            None if self.view == View::Spectrum => match self.refine_limit() {
+                Some(f) => Some(0.5 * f),
+                None => self.refine_ritz().map(|f| 0.5 + 0.5 * f),
+            },
             None => None,
         }
     }
@@ -294,12 +324,14 @@ impl Scene for Diffusion {
             View::Noise => "running the random walk at each N",
             View::Cost => "running and timing each method at each resolution",
             View::Gradient => "computing the gradients at each disorder",
+            View::Spectrum => "power iteration, then Lanczos on the operator",
         }
     }
 
     fn still(&self) -> Option<&'static str> {
         match self.view {
             View::Fields => None,
+            View::Spectrum => Some("the spectrum is the operator's, fixed by the particles"),
             _ => Some("a sweep's runs are computed in the background, not stepped"),
         }
     }
@@ -319,6 +351,7 @@ impl Scene for Diffusion {
     fn figure(&self) -> Figure {
         match self.view {
             View::Fields => figure::build(self),
+            View::Spectrum => spectrum_figure::build(self),
             _ => sweep_figure::build(self),
         }
     }

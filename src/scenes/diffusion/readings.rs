@@ -96,6 +96,7 @@ fn fields(s: &Diffusion) -> Vec<Observable> {
 pub fn observables(s: &Diffusion) -> Vec<Observable> {
     let mut out = match s.view {
         View::Fields => fields(s),
+        View::Spectrum => super::spectrum_figure::observables(s),
         _ => sweep_figure::observables(s),
     };
     if let Some(e) = &s.sweep_failure {
@@ -209,11 +210,25 @@ pub fn inactive(s: &Diffusion) -> Vec<(&'static str, &'static str)> {
             ));
             out.push(("disorder", "the sweep runs every disorder"));
         }
+        View::Spectrum => {
+            out.push(("walkers", walk_only));
+        }
     }
     out
 }
 
 pub fn describe(s: &Diffusion) -> Option<String> {
+    if s.view == View::Spectrum {
+        return Some(match (s.spectrum, s.courant_limit()) {
+            (Some(sp), Some(limit)) => format!(
+                "ν Δt |λ|max = {:.3} against {}'s limit {:.3}: the step limit is ν Δt / ε² = {limit:.3}.",
+                NU * s.config.dt * sp.radius,
+                s.config.scheme.name(),
+                s.config.scheme.real_axis_limit()
+            ),
+            _ => format!("{}: no spectrum estimated yet.", s.config.method.name()),
+        });
+    }
     if s.view != View::Fields {
         let done = match &s.sweep {
             Sweep::None => 1.0,
