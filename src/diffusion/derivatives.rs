@@ -84,8 +84,8 @@ impl Problem {
             d1: [0.0; 2],
             d2: [0.0; 2],
         };
-        for k in 0..self.dim() {
-            let (p, m) = (w - x[k], w + x[k]);
+        for (k, xk) in x.iter().enumerate().take(self.dim()) {
+            let (p, m) = (w - xk, w + xk);
             let (ep, em) = (libm::exp(-p * p / s2), libm::exp(-m * m / s2));
             f.e[k] = 0.5 * (libm::erf(p / s) + libm::erf(m / s));
             f.d1[k] = (em - ep) / (s * PI.sqrt());

@@ -15,6 +15,9 @@ use crate::render::{finite_range, log10, Axis, Figure, Item, Panel};
 use crate::scenes::{Observable, Series};
 use crate::work::Sliced;
 
+/// A labelled curve in a palette colour.
+type Line = (String, Vec<(f64, f64)>, usize);
+
 const RUNNING: &str = "not measured yet: the sweep is running";
 
 pub fn build(s: &Diffusion) -> Figure {
@@ -36,7 +39,7 @@ fn log_panel(
     title: String,
     (x_label, y_label): (&str, &str),
     x: (f64, f64),
-    lines: Vec<(String, Vec<(f64, f64)>, usize)>,
+    lines: Vec<Line>,
 ) -> Panel {
     let ys = lines.iter().flat_map(|l| l.1.iter().map(|p| p.1));
     let (lo, hi) = finite_range(ys).unwrap_or((-4.0, 0.0));
@@ -133,7 +136,7 @@ fn noise_panel(w: &NoiseSweep) -> Panel {
 }
 
 fn cost_panel(w: &CostSweep) -> Panel {
-    let lines: Vec<(String, Vec<(f64, f64)>, usize)> = Method::ALL
+    let lines: Vec<Line> = Method::ALL
         .into_iter()
         .zip(&w.points)
         .map(|(m, pts)| {
