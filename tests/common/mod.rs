@@ -9,7 +9,7 @@ use particle_lab::scenes::{find, Params, Run};
 pub type Case = (&'static str, &'static [(&'static str, &'static str)], u64);
 
 /// Runs that cover every scheme, a divergence and the oscillator.
-pub const CASES: [Case; 13] = [
+pub const CASES: [Case; 16] = [
     (
         "stability",
         &[
@@ -92,6 +92,21 @@ pub const CASES: [Case; 13] = [
         "neighbours",
         &[("n", "300"), ("method", "verlet_list"), ("seed", "7")],
         40,
+    ),
+    (
+        "diffusion",
+        &[("problem", "gaussian"), ("dimension", "1"), ("h", "0.1")],
+        20,
+    ),
+    (
+        "diffusion",
+        &[("method", "random_walk"), ("disorder", "0.3"), ("seed", "5")],
+        8,
+    ),
+    (
+        "diffusion",
+        &[("view", "spectrum"), ("scheme", "rk2"), ("problem", "step")],
+        0,
     ),
     (
         "lyapunov",

@@ -18,6 +18,7 @@ const BAD = /\b(undefined|NaN|Infinity|unbounded)\b/;
 const DIVERGING = [
   '?scene=stability&scheme=euler&dt=3&speed=50',
   '?scene=integrators&problem=stiff&stiffness=10000&dt=0.1&scheme=euler,implicit_euler&speed=10',
+  '?scene=diffusion&courant=0.8&speed=20',
 ];
 
 async function scenesAndViews(page) {

@@ -122,8 +122,9 @@ impl CostSweep {
             let (a, b) = (w[0], w[1]);
             let (lo, hi) = (a.error.min(b.error), a.error.max(b.error));
             (lo <= error && error <= hi && lo < hi).then(|| {
-                let s = (error.ln() - a.error.ln()) / (b.error.ln() - a.error.ln());
-                (a.ms_to_end().ln() + s * (b.ms_to_end().ln() - a.ms_to_end().ln())).exp()
+                use libm::{exp, log};
+                let s = (log(error) - log(a.error)) / (log(b.error) - log(a.error));
+                exp(log(a.ms_to_end()) + s * (log(b.ms_to_end()) - log(a.ms_to_end())))
             })
         })
     }
