@@ -149,7 +149,10 @@ fn the_spectrum_view_puts_the_leftmost_eigenvalue_on_the_scheme_limit_at_the_ste
         )
     };
     let (z, stable) = z_at(limit);
-    assert!((z / 2.7853 - 1.0).abs() < 1e-3, "nu dt |lambda|max {z} at the limit");
+    assert!(
+        (z / 2.7853 - 1.0).abs() < 1e-3,
+        "nu dt |lambda|max {z} at the limit"
+    );
     assert_eq!(stable, 1.0);
     assert_eq!(z_at(1.01 * limit).1, 0.0);
 }

@@ -100,7 +100,11 @@ pub const CASES: [Case; 16] = [
     ),
     (
         "diffusion",
-        &[("method", "random_walk"), ("disorder", "0.3"), ("seed", "5")],
+        &[
+            ("method", "random_walk"),
+            ("disorder", "0.3"),
+            ("seed", "5"),
+        ],
         8,
     ),
     (

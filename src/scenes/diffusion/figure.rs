@@ -14,9 +14,10 @@ const VIEW: f64 = 4.0;
 
 pub fn build(s: &Diffusion) -> Figure {
     let lane = s.runs.lane(s.config.method);
-    let mut panels = match lane.live() {
-        Some(run) => field_panels(s, run),
-        None => stopped_panels(&format!(
+    let mut panels = match (lane.live(), &s.stopped) {
+        (Some(run), _) => field_panels(s, run),
+        (None, Some(why)) => stopped_panels(why),
+        (None, None) => stopped_panels(&format!(
             "{}: {}",
             lane.method.name(),
             lane.failure

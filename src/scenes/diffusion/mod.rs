@@ -71,7 +71,7 @@ static PARAMS: [ParamSpec; 11] = [
         .help("The core eps of PSE and SPH in spacings: accurate at 1 and above, broken below."),
     ParamSpec::number("courant", "step ν Δt / ε²", "0.2", 0.01, 2.0)
         .log()
-        .help("The time step in units of eps^2 / nu; explicit PSE is stable below about 0.7 with RK4."),
+        .help("The time step in units of eps^2 / nu. With RK4 explicit PSE is stable below 0.72 and the mesh's 5-point Laplacian (on the particles) below 0.35 (h/eps)^2; a method that blows up stops, the others go on."),
     ParamSpec::choice("scheme", "time scheme", "rk4", &Scheme::OPTIONS)
         .help("The explicit scheme stepping PSE, the mesh and SPH."),
     ParamSpec::integer("walkers", "random walk: walkers N", "10000", 10.0, 1e6)
@@ -205,6 +205,8 @@ pub struct Diffusion {
     /// The Lanczos sample of the shown operator's spectrum (spectrum view).
     ritz: Vec<f64>,
     lanczos_steps: usize,
+    /// Why the shown method stopped (the step's Err), once it has.
+    stopped: Option<String>,
 }
 
 impl Diffusion {
@@ -231,6 +233,7 @@ impl Diffusion {
             initial_mass,
             ritz: Vec::new(),
             lanczos_steps: 0,
+            stopped: None,
         }
     }
 
@@ -262,6 +265,27 @@ impl Diffusion {
         Some(self.lanczos_steps as f64 / LANCZOS_STEPS as f64)
     }
 
+    /// Why the shown method stopped, with where its step limit is in the
+    /// units of the slider; None while it runs.
+    fn stop_reason(&mut self) -> Option<String> {
+        let (eps, dt) = (self.eps(), self.config.dt);
+        let lane = self.runs.lane_mut(self.config.method);
+        let name = lane.method.name();
+        let f = lane.failure.clone()?;
+        if f.step == 0 {
+            return Some(format!("{name} could not start: {}", f.reason));
+        }
+        Some(match lane.run.as_mut().and_then(|r| r.step_limit()) {
+            Some(l) => format!(
+                "{name}: {}; here the limit is ν Δt / ε² = {:.3} and the run had {:.3}",
+                f.reason,
+                NU * l.dt / (eps * eps),
+                NU * dt / (eps * eps)
+            ),
+            None => format!("{name}: {}", f.reason),
+        })
+    }
+
     /// More power iterations on the shown method, while it needs them.
     fn refine_limit(&mut self) -> Option<f64> {
         let lane = self.runs.lane_mut(self.config.method);
@@ -284,25 +308,13 @@ impl Scene for Diffusion {
             return Ok(());
         }
         self.runs.step();
-        let (eps, dt) = (self.eps(), self.config.dt);
-        let lane = self.runs.lane_mut(self.config.method);
-        let name = lane.method.name();
-        let Some(f) = lane.failure.clone() else {
-            return Ok(());
-        };
-        if f.step == 0 {
-            return Err(format!("{name} could not start: {}", f.reason));
+        match self.stop_reason() {
+            None => Ok(()),
+            Some(why) => {
+                self.stopped = Some(why.clone());
+                Err(why)
+            }
         }
-        // Where the limit is, in the units of the slider.
-        Err(match lane.run.as_mut().and_then(|r| r.step_limit()) {
-            Some(l) => format!(
-                "{name}: {}; here the limit is ν Δt / ε² = {:.3} and the run had {:.3}",
-                f.reason,
-                NU * l.dt / (eps * eps),
-                NU * dt / (eps * eps)
-            ),
-            None => format!("{name}: {}", f.reason),
-        })
     }
 
     fn work(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Option<f64> {
