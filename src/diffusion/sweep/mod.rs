@@ -39,11 +39,24 @@ pub const MAX_PAIRS: f64 = 4e6;
 pub fn estimated_pairs(config: &Config) -> f64 {
     let dim = config.problem.dim();
     let n = (2.0 * config.half_width / config.h).ceil() + 1.0;
+    // The lattice points strictly inside the cutoff (the cell list's
+    // r < reach), in spacings: pi r^2 counts 40% too many at r = 2.
     let reach = config.cutoff * config.overlap;
+    let inside = |x: f64| {
+        if x > 0.0 {
+            libm::ceil(libm::sqrt(x)) - 1.0
+        } else {
+            -1.0
+        }
+    };
+    let k = inside(reach * reach) as i64;
     let per_particle = if dim == 2 {
-        std::f64::consts::PI * reach * reach
+        (-k..=k)
+            .map(|i| 2.0 * inside(reach * reach - (i * i) as f64) + 1.0)
+            .sum::<f64>()
+            - 1.0
     } else {
-        2.0 * reach
+        2.0 * k as f64
     };
     n.powi(dim as i32) * per_particle / 2.0
 }
@@ -105,6 +118,7 @@ pub fn relative_l2_vectors(volumes: &[f64], values: &[Point], exact: &[Point]) -
 mod tests {
     use super::*;
     use crate::diffusion::build::Method;
+    use crate::diffusion::explicit::Scheme;
     use crate::diffusion::ParticleSet;
 
     #[test]
@@ -132,19 +146,26 @@ mod tests {
         let set = ParticleSet::lattice(2, 3, 1.0, false).expect("valid");
         let e = relative_l2_vectors(&set.volume, &[[1.0, 0.0]; 9], &[[2.0, 0.0]; 9]);
         assert_eq!(e, Some(0.5));
-        let run = within_bound(
-            &Config {
-                method: Method::Pse,
-                h: 0.5,
-                half_width: 2.0,
-                dt: 1.0,
-                ..Config::default()
-            },
-            0.25,
-            0.5,
-        )
-        .expect("valid");
-        // Gershgorin below 8 / eps^2 = 32: half of rk4's 2.785 / 32 is 0.044.
-        assert!(run.steps >= 6, "{}", run.steps);
+        let config = Config {
+            method: Method::Pse,
+            h: 0.5,
+            half_width: 2.0,
+            dt: 1.0,
+            ..Config::default()
+        };
+        let run = within_bound(&config, 0.25, 0.5).expect("valid");
+        // The step is half RK4's limit under Gershgorin's bound, which lies
+        // between the lattice's |lambda|max (3.886 / eps^2) and 8 / eps^2.
+        let set = config.particles().expect("valid");
+        let bound = config
+            .operator(&set)
+            .expect("valid")
+            .spectral_bound()
+            .expect("PSE has one");
+        let eps2 = config.eps() * config.eps();
+        assert!((3.886..8.0).contains(&(bound * eps2)), "{}", bound * eps2);
+        let limit = 0.5 * Scheme::Rk4.real_axis_limit() / bound;
+        assert_eq!(run.steps, libm::ceil(0.25 / limit) as u64);
+        assert!(run.steps > 1);
     }
 }
