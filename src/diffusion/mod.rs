@@ -18,21 +18,25 @@
 //! makes one from a [`Config`].
 
 pub mod build;
+pub mod derivatives;
 pub mod exact;
 pub mod explicit;
 pub mod kernel;
+pub mod lanczos;
 pub mod neighbours;
 pub mod norms;
 pub mod particle_mesh;
 pub mod particles;
 pub mod pse;
 pub mod random_walk;
+pub mod side_by_side;
 pub mod spectrum;
 pub mod sph;
 pub mod state;
+pub mod sweep;
 
 pub use build::{build, Config, Method};
-pub use exact::Problem;
+pub use exact::{Problem, ProblemKind};
 pub use explicit::Scheme;
 pub use kernel::Gaussian;
 pub use neighbours::CellList;

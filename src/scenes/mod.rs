@@ -6,6 +6,7 @@
 //! backend-free description that [`crate::render`] draws). Nobody outside a
 //! scene's module re-implements any of it.
 
+pub mod diffusion;
 pub mod integrators;
 mod lj;
 pub mod lyapunov;
@@ -183,7 +184,7 @@ pub fn nothing_to_settle(_: &mut Params) -> Vec<String> {
 
 /// Every scene, in gallery order.
 pub fn registry() -> &'static [SceneSpec] {
-    static SCENES: [SceneSpec; 10] = [
+    static SCENES: [SceneSpec; 11] = [
         stability::SPEC,
         integrators::SPEC,
         roundoff::SPEC,
@@ -194,6 +195,7 @@ pub fn registry() -> &'static [SceneSpec] {
         remeshing::SPEC,
         poisson::SPEC,
         vortex::SPEC,
+        diffusion::SPEC,
     ];
     &SCENES
 }
