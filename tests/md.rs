@@ -242,7 +242,23 @@ fn nve_in_f64_takes_the_same_steps_as_the_integrators_library_bit_for_bit() {
             nve.step().unwrap();
         }
         let (_, x, v) = library.state();
-        assert!(x == nve.x.as_slice() && v == nve.v.as_slice(), "{scheme:?}");
+        if scheme == Scheme::PositionVerlet {
+            // The library's position Verlet evaluates no force at x0, so
+            // its first list is built at x0 + dt/2 v where md::nve builds
+            // at x0: the rows are in another cell order, and the forces
+            // are summed in another order (pair_list's module comment).
+            // Same dynamics, so the two agree to round-off.
+            let worst = x
+                .iter()
+                .zip(&nve.x)
+                .chain(v.iter().zip(&nve.v))
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
+            println!("position Verlet: library and md::nve differ by {worst:e}");
+            assert!(worst < 1e-11, "{scheme:?}: {worst:e}");
+        } else {
+            assert!(x == nve.x.as_slice() && v == nve.v.as_slice(), "{scheme:?}");
+        }
         let per_step = match scheme.info().evals {
             Evals::Fixed(k) => k as u64,
             other => panic!("{other:?}"),
@@ -268,4 +284,60 @@ fn nve_in_f32_follows_f64_to_single_precision_at_first() {
     // Positions near 8 carry f32 steps of 5e-7; after 10 steps the twins
     // differ by round-off, not by a different dynamics.
     assert!(worst > 0.0 && worst < 1e-4, "{worst}");
+}
+
+#[test]
+fn every_backend_of_the_pair_loop_gives_the_same_bits() {
+    // The wasm build runs the portable lanes where a native run may take
+    // AVX: parity between the two needs the backends to agree bit for bit.
+    use particle_lab::md::pair_forces::{lj_pair_forces_in, Backend, Workspace};
+    use particle_lab::md::pair_list::PairList;
+    for (s, rc) in [
+        (jittered(fcc(8, 0.8442), 0.3, 1), 2.5),
+        (jittered(hexagonal(24, 14, 0.7), 0.3, 2), 2.5),
+    ] {
+        let g = geometry(&s);
+        for cutoff in [Cutoff::Truncated, Cutoff::Shifted, Cutoff::ForceShifted] {
+            let lj = LennardJones::new(rc, cutoff);
+            let mut list = PairList::new(0.3);
+            list.update(&g, rc, &s.x);
+            let run = |backend: Backend| {
+                let mut f = vec![0.0; s.x.len()];
+                let mut work = Workspace::default();
+                let sums =
+                    lj_pair_forces_in(&g, &lj, &list, &mut work, (&s.x, &mut f), true, backend);
+                let narrow: Vec<f32> = s.x.iter().map(|&v| v as f32).collect();
+                let mut f32s = vec![0.0_f32; s.x.len()];
+                let mut work32 = Workspace::default();
+                lj_pair_forces_in(
+                    &g,
+                    &lj,
+                    &list,
+                    &mut work32,
+                    (&narrow, &mut f32s),
+                    false,
+                    backend,
+                );
+                (f, sums.energy, sums.virial, sums.closest, f32s)
+            };
+            let (best, portable) = (run(Backend::Best), run(Backend::Portable));
+            let bits = |v: &[f64]| v.iter().map(|u| u.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&best.0),
+                bits(&portable.0),
+                "d={} {cutoff:?} f64 forces",
+                s.dim
+            );
+            assert_eq!(best.1.to_bits(), portable.1.to_bits(), "energy");
+            assert_eq!(best.2.to_bits(), portable.2.to_bits(), "virial");
+            assert_eq!(best.3, portable.3, "closest pair");
+            let bits32 = |v: &[f32]| v.iter().map(|u| u.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits32(&best.4),
+                bits32(&portable.4),
+                "d={} {cutoff:?} f32 forces",
+                s.dim
+            );
+        }
+    }
 }

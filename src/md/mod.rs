@@ -7,6 +7,7 @@
 pub mod cost;
 pub mod dynamics;
 pub mod geometry;
+pub mod lanes;
 pub mod lattice;
 pub mod neighbours;
 pub mod nve;

@@ -7,7 +7,7 @@
 //! two atoms together may have moved the skin.
 
 use super::geometry::{Cells, Geometry};
-use super::pair_forces::lj_pair_forces;
+use super::pair_forces::{lj_pair_forces_in, Backend, Workspace};
 use super::pair_list::PairList;
 use super::LennardJones;
 
@@ -233,15 +233,17 @@ impl NeighbourSearch for LinkedList {
 }
 
 /// The Verlet list of [`PairList`] with the force loop of
-/// [`lj_pair_forces`] (rebuilt when two atoms may have closed the skin).
+/// [`lj_pair_forces_in`] (rebuilt when two atoms may have closed the skin).
 pub struct VerletList {
     pub list: PairList,
+    work: Workspace<f64>,
 }
 
 impl VerletList {
     pub fn new(skin: f64) -> Self {
         VerletList {
             list: PairList::new(skin),
+            work: Workspace::default(),
         }
     }
 }
@@ -250,7 +252,15 @@ impl NeighbourSearch for VerletList {
     fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
         self.list.update(g, lj.rc, x);
         out.reset(x.len());
-        let sums = lj_pair_forces(g, lj, &self.list, x, &mut out.f, true);
+        let sums = lj_pair_forces_in(
+            g,
+            lj,
+            &self.list,
+            &mut self.work,
+            (x, &mut out.f),
+            true,
+            Backend::Best,
+        );
         out.energy = sums.energy;
         out.virial = sums.virial;
         out.pair_tests = self.list.len() as u64;

@@ -1,5 +1,5 @@
 //! NVE time stepping of Lennard-Jones atoms in the arithmetic of T (f64 or
-//! f32), allocation-free, with the force loop of [`lj_pair_forces`]:
+//! f32), allocation-free, with the force loop of [`lj_pair_forces_in`]:
 //! velocity Verlet and position Verlet (notes ch.1 sec.7.1, the two orders
 //! of the Trotter splitting iL = iL_x + iL_u) and classical RK4 for
 //! contrast (neither symplectic nor time-reversible).
@@ -10,7 +10,7 @@
 //! order, so the two give the same bits (tested in tests/md.rs).
 
 use super::geometry::Geometry;
-use super::pair_forces::{lj_pair_forces, PairSums};
+use super::pair_forces::{lj_pair_forces_in, Backend, PairSums, Workspace};
 use super::pair_list::PairList;
 use super::real::Real;
 use super::{LennardJones, System};
@@ -63,6 +63,7 @@ pub struct Nve<T: Real> {
     /// RK4's stage arguments and weighted sums.
     stage: [Vec<T>; 4],
     list: PairList,
+    work: Workspace<T>,
     /// The sums of the last force evaluation.
     pub last: PairSums,
     pub evaluations: u64,
@@ -72,14 +73,14 @@ pub struct Nve<T: Real> {
 /// near-collision or a non-finite state. A due list rebuild copies `donor`
 /// instead if it is valid for x.
 fn evaluate<T: Real>(
-    g: &Geometry,
-    lj: &LennardJones,
+    (g, lj): (&Geometry, &LennardJones),
     (list, donor): (&mut PairList, Option<&PairList>),
+    work: &mut Workspace<T>,
     (x, f): (&[T], &mut [T]),
     sums: bool,
 ) -> Result<PairSums, String> {
     list.update_from(g, lj.rc, x, donor);
-    let sums = lj_pair_forces(g, lj, list, x, f, sums);
+    let sums = lj_pair_forces_in(g, lj, list, work, (x, f), sums, Backend::Best);
     if let Some((i, j, r2)) = sums
         .closest
         .filter(|c| c.2 < CLOSE_APPROACH * CLOSE_APPROACH)
@@ -116,8 +117,15 @@ impl<T: Real> Nve<T> {
         let v: Vec<T> = s.v.iter().map(|&u| T::of(u)).collect();
         let zeros = vec![T::ZERO; x.len()];
         let mut list = PairList::new(skin);
+        let mut work = Workspace::default();
         let mut a = zeros.clone();
-        let last = evaluate(&geometry, &lj, (&mut list, None), (&x, &mut a), true)?;
+        let last = evaluate(
+            (&geometry, &lj),
+            (&mut list, None),
+            &mut work,
+            (&x, &mut a),
+            true,
+        )?;
         Ok(Nve {
             geometry,
             lj,
@@ -129,6 +137,7 @@ impl<T: Real> Nve<T> {
             a,
             stage: [zeros.clone(), zeros.clone(), zeros.clone(), zeros],
             list,
+            work,
             last,
             evaluations: 1,
         })
@@ -160,8 +169,13 @@ impl<T: Real> Nve<T> {
     }
 
     fn forces_at_x(&mut self, sums: bool, donor: Option<&PairList>) -> Result<(), String> {
-        let (g, lj) = (&self.geometry, &self.lj);
-        self.last = evaluate(g, lj, (&mut self.list, donor), (&self.x, &mut self.a), sums)?;
+        self.last = evaluate(
+            (&self.geometry, &self.lj),
+            (&mut self.list, donor),
+            &mut self.work,
+            (&self.x, &mut self.a),
+            sums,
+        )?;
         Ok(())
     }
 
@@ -202,8 +216,13 @@ impl<T: Real> Nve<T> {
         sum_x.fill(T::ZERO);
         sum_v.fill(T::ZERO);
         for (_, w, next) in RK4_STAGES {
-            let (g, lj) = (&self.geometry, &self.lj);
-            self.last = evaluate(g, lj, (&mut self.list, donor), (arg_x, &mut self.a), false)?;
+            self.last = evaluate(
+                (&self.geometry, &self.lj),
+                (&mut self.list, donor),
+                &mut self.work,
+                (arg_x, &mut self.a),
+                false,
+            )?;
             let (w, h) = (T::of(w), T::of(next * dt));
             for i in 0..self.x.len() {
                 let (kx, kv) = (arg_v[i], self.a[i]);

@@ -49,6 +49,12 @@ impl LennardJones {
         self.rc2
     }
 
+    /// u(rc) and u'(rc) of the bare potential, which the shifted
+    /// treatments subtract.
+    pub fn shift_terms(&self) -> (f64, f64) {
+        (self.u_rc, self.du_rc)
+    }
+
     /// (pair energy, f/r) at squared distance r2 < rc^2: the force on i is
     /// (f/r) (r_i - r_j). Inlined in the force loops.
     #[inline]
