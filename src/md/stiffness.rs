@@ -129,12 +129,11 @@ pub fn closest_listed(
     x: &[f64],
 ) -> Option<(usize, usize, f64)> {
     let mut best: Option<(usize, usize, f64)> = None;
-    for i in 0..list.atoms().min(x.len() / g.dim) {
-        for &j in list.partners(i) {
-            let r2 = g.distance2(x, i, j as usize);
-            if r2 < rc * rc && best.is_none_or(|b| r2 < b.2) {
-                best = Some((i, j as usize, r2));
-            }
+    let atoms = x.len() / g.dim;
+    for (i, j) in list.pairs().filter(|&(i, j)| i < atoms && j < atoms) {
+        let r2 = g.distance2(x, i, j);
+        if r2 < rc * rc && best.is_none_or(|b| r2 < b.2) {
+            best = Some((i, j, r2));
         }
     }
     best.map(|(i, j, r2)| (i, j, libm::sqrt(r2)))
