@@ -6,6 +6,7 @@
 
 use super::axes::{self, Frame, Reserve, Sizes};
 use super::field::Raster;
+use super::frame_draw;
 use super::legend::{Ink, Legend, Place};
 use super::text::{Painter, Rect, TextBox};
 use super::{colorbar, items, layout, Figure, Panel};
@@ -142,13 +143,13 @@ fn draw_panel<DB: DrawingBackend>(
         place = Some(chosen);
         legend = Some((l, ink));
     }
-    axes::draw_grid(p, &f)?;
+    frame_draw::draw_grid(p, &f)?;
     items::draw_shapes(p, panel, &f.to_px, raster)?;
     if panel.mesh {
-        axes::draw_axes(p, panel, &f, &sizes)?;
+        frame_draw::draw_axes(p, panel, &f, &sizes)?;
     }
     items::draw_texts(p, panel, &f.to_px, &sizes)?;
-    axes::draw_title(p, panel, outer, &f)?;
+    frame_draw::draw_title(p, panel, outer, &f)?;
     if let Some(s) = &panel.colorbar {
         colorbar::draw(p, panel.id, s, f.to_px.plot, &sizes)?;
     }

@@ -13,6 +13,7 @@ mod clip;
 mod colorbar;
 pub mod field;
 pub mod figure;
+mod frame_draw;
 mod items;
 pub mod layout;
 mod legend;
