@@ -8,7 +8,7 @@ use super::lattice::{fcc, thermalise};
 use super::neighbours::{Forces, NeighbourSearch, VerletList};
 use super::{Cutoff, LennardJones, System};
 use crate::integrators::Problem;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 pub struct LjProblem {
     pub geometry: Geometry,
@@ -16,6 +16,10 @@ pub struct LjProblem {
     search: RefCell<Box<dyn NeighbourSearch>>,
     /// The last force evaluation: energy, virial, pair tests, closest pair.
     pub last: RefCell<Forces>,
+    /// Whether evaluations sum the energy and virial (true unless turned
+    /// off by a run that reads them only now and then, as LAMMPS sums them
+    /// only on thermo steps: about a sixth of the Verlet list's time).
+    pub sums: Cell<bool>,
 }
 
 /// Closer than this, a pair is reported: LJ forces there exceed 1e5 and a
@@ -29,7 +33,13 @@ impl LjProblem {
             lj,
             search: RefCell::new(search),
             last: RefCell::new(Forces::default()),
+            sums: Cell::new(true),
         }
+    }
+
+    /// How many times the search's list was built, if it keeps one.
+    pub fn rebuilds(&self) -> Option<u64> {
+        self.search.borrow().rebuilds()
     }
 
     /// The reason to stop, if the last forces came from a near-collision
@@ -41,7 +51,8 @@ impl LjProblem {
                 "atoms {i} and {j} are {r:.3e} apart (below {CLOSE_APPROACH})"
             ));
         }
-        (!last.energy.is_finite() || last.f.iter().any(|f| !f.is_finite()))
+        let energy_bad = self.sums.get() && !last.energy.is_finite();
+        (energy_bad || last.f.iter().any(|f| !f.is_finite()))
             .then(|| "the forces are not finite".into())
     }
 }
@@ -53,9 +64,12 @@ impl Problem for LjProblem {
 
     fn accumulate(&self, x: &[f64], _v: &[f64], _t: f64, scale: f64, out: &mut [f64]) {
         let mut last = self.last.borrow_mut();
-        self.search
-            .borrow_mut()
-            .forces(&self.geometry, &self.lj, x, &mut last);
+        let mut search = self.search.borrow_mut();
+        if self.sums.get() {
+            search.forces(&self.geometry, &self.lj, x, &mut last);
+        } else {
+            search.forces_only(&self.geometry, &self.lj, x, &mut last);
+        }
         out.iter_mut()
             .zip(&last.f)
             .for_each(|(o, f)| *o += scale * f);
@@ -83,7 +97,9 @@ impl Problem for LjProblem {
 
     fn energy(&self, x: &[f64], v: &[f64]) -> f64 {
         let mut f = vec![0.0; x.len()];
+        let sums = self.sums.replace(true);
         self.acceleration(x, v, 0.0, &mut f);
+        self.sums.set(sums);
         self.last.borrow().energy + 0.5 * v.iter().map(|u| u * u).sum::<f64>()
     }
 }

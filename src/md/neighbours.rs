@@ -81,6 +81,15 @@ impl Search {
 /// A way of finding the pairs within the cutoff.
 pub trait NeighbourSearch {
     fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces);
+    /// The forces without the energy and virial (NaN in `out`), where
+    /// leaving them out saves time; the notes' searches sum them anyway.
+    fn forces_only(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
+        self.forces(g, lj, x, out)
+    }
+    /// How many times a kept list was built (None: nothing is kept).
+    fn rebuilds(&self) -> Option<u64> {
+        None
+    }
     fn name(&self) -> &'static str;
 }
 
@@ -248,23 +257,42 @@ impl VerletList {
     }
 }
 
-impl NeighbourSearch for VerletList {
-    fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
+impl VerletList {
+    fn evaluate(
+        &mut self,
+        g: &Geometry,
+        lj: &LennardJones,
+        x: &[f64],
+        out: &mut Forces,
+        sums: bool,
+    ) {
         self.list.update(g, lj.rc, x);
         out.reset(x.len());
-        let sums = lj_pair_forces_in(
+        let pair = lj_pair_forces_in(
             g,
             lj,
             &self.list,
             &mut self.work,
             (x, &mut out.f),
-            true,
+            sums,
             Backend::Best,
         );
-        out.energy = sums.energy;
-        out.virial = sums.virial;
+        out.energy = pair.energy;
+        out.virial = pair.virial;
         out.pair_tests = self.list.len() as u64;
-        out.closest = sums.closest.map(|(i, j, r2)| (i, j, libm::sqrt(r2)));
+        out.closest = pair.closest.map(|(i, j, r2)| (i, j, libm::sqrt(r2)));
+    }
+}
+
+impl NeighbourSearch for VerletList {
+    fn forces(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
+        self.evaluate(g, lj, x, out, true);
+    }
+    fn forces_only(&mut self, g: &Geometry, lj: &LennardJones, x: &[f64], out: &mut Forces) {
+        self.evaluate(g, lj, x, out, false);
+    }
+    fn rebuilds(&self) -> Option<u64> {
+        Some(self.list.rebuilds)
     }
     fn name(&self) -> &'static str {
         "verlet_list"

@@ -59,23 +59,45 @@ impl Mesh {
         hi(2) > 0 || (hi(2) == 0 && (hi(1) > 0 || (hi(1) == 0 && hi(0) > 0)))
     }
 
-    /// The forward offsets, with their index steps and gap lines.
-    fn stencil(&self) -> Vec<(isize, [(f64, f64); 3])> {
+    /// The forward stencil as runs along x: each run is the cells
+    /// (ox, oy, oz) for ox from `lo` to depth at one (oy, oz), the
+    /// offsets lexicographically positive (z first), in the order the rows
+    /// list them.
+    fn stencil(&self) -> Vec<Run> {
         let d = self.depth;
         let mut out = Vec::new();
         for oz in -d[2]..=d[2] {
             for oy in -d[1]..=d[1] {
-                for ox in -d[0]..=d[0] {
-                    let o = [ox, oy, oz];
-                    if o.iter().rev().find(|&&v| v != 0).is_some_and(|&v| v > 0) {
-                        let step = ox + self.ext[0] * (oy + self.ext[1] * oz);
-                        out.push((step as isize, gap_lines(&o, &self.side)));
-                    }
+                let lo = match (oz, oy).cmp(&(0, 0)) {
+                    std::cmp::Ordering::Greater => -d[0],
+                    std::cmp::Ordering::Equal => 1,
+                    std::cmp::Ordering::Less => continue,
+                };
+                if lo > d[0] {
+                    continue;
                 }
+                let step = lo + self.ext[0] * (oy + self.ext[1] * oz);
+                out.push(Run {
+                    first: step as isize,
+                    cells: (d[0] - lo + 1) as usize,
+                    lines: gap_lines(&[0, oy, oz], &self.side),
+                });
             }
         }
         out
     }
+}
+
+/// A run of stencil cells along x: `cells` consecutive cells from the
+/// index step `first`, with the gap lines of y and z. x is not pruned:
+/// cells next to each other in the mesh are next to each other in slot
+/// order, so most runs are one contiguous range of slots, tested in one
+/// pass (a cell at a time cost more in loop overhead than the extra
+/// distance tests cost).
+struct Run {
+    first: isize,
+    cells: usize,
+    lines: [(f64, f64); 3],
 }
 
 /// The gap along each axis from a point at u inside its cell to the cell
@@ -188,50 +210,84 @@ fn add_ghosts(g: &Geometry, mesh: &Mesh, s: &mut Sorted, range: &mut [(u32, u32)
     }
 }
 
+/// Appends the slots `from..to` closer to `wi` than the reach, in order,
+/// without a branch per test: every candidate is written and the end moves
+/// past it only if it is near. About a third of the tests succeed, in no
+/// pattern a branch predictor can learn, so `if near { push }` mispredicts
+/// often; this costs a store instead.
+#[inline(always)]
+fn push_near<const D: usize>(
+    partner: &mut Vec<u32>,
+    (from, to): (u32, u32),
+    w: &[[f64; 3]],
+    wi: &[f64; 3],
+    reach2: f64,
+) {
+    let candidates = &w[from as usize..to as usize];
+    let end = partner.len();
+    partner.resize(end + candidates.len(), 0);
+    let room = &mut partner[end..];
+    let mut kept = 0;
+    for (j, wj) in (from..to).zip(candidates) {
+        let mut r2 = 0.0;
+        for k in 0..D {
+            let d = wi[k] - wj[k];
+            r2 += d * d;
+        }
+        room[kept] = j;
+        kept += (r2 < reach2) as usize;
+    }
+    partner.truncate(end + kept);
+}
+
 /// The rows of the list: for each owned slot its partners within reach,
 /// padded to a multiple of LANES with the dummy slot.
 pub(super) fn build(g: &Geometry, reach: f64, x: &[f64], hint: usize) -> Layout {
     let mesh = Mesh::new(g, reach);
     let stencil = mesh.stencil();
     let mut s = sort(g, &mesh, x);
+    let reach2 = reach * reach;
+    // The dimension as a constant, so the distance tests unroll.
+    let (start, partner) = match g.dim {
+        2 => rows::<2>(&s, &stencil, reach2, hint),
+        _ => rows::<3>(&s, &stencil, reach2, hint),
+    };
+    debug_assert!(DUMMY_DISTANCE > 2.0 * g.shortest_edge());
+    s.layout.start = start;
+    s.layout.partner = partner;
+    s.layout
+}
+
+/// Each owned slot's row: the later slots of its cell, then those of
+/// every stencil cell the slot's gap lines say may be within reach.
+fn rows<const D: usize>(
+    s: &Sorted,
+    stencil: &[Run],
+    reach2: f64,
+    hint: usize,
+) -> (Vec<u32>, Vec<u32>) {
     let n = s.layout.atom.len();
     let dummy = (n + s.layout.ghost_owner.len()) as u32;
-    let reach2 = reach * reach;
     let mut start = Vec::with_capacity(n + 1);
     let mut partner = Vec::with_capacity(hint);
     start.push(0_u32);
-    let dim = g.dim;
-    let near = |a: &[f64; 3], b: &[f64; 3]| {
-        let mut r2 = 0.0;
-        for k in 0..dim {
-            let d = a[k] - b[k];
-            r2 += d * d;
-        }
-        r2 < reach2
-    };
     for i in 0..n {
         let (wi, u, cell) = (s.w[i], s.local[i], s.cell_of[i]);
         let (_, own_end) = s.range[cell];
-        for j in i as u32 + 1..own_end {
-            if near(&wi, &s.w[j as usize]) {
-                partner.push(j);
-            }
-        }
-        for (step, lines) in &stencil {
-            let gap2: f64 = (0..dim)
-                .map(|k| {
-                    let gk = lines[k].0 + lines[k].1 * u[k];
-                    gk * gk
-                })
+        push_near::<D>(&mut partner, (i as u32 + 1, own_end), &s.w, &wi, reach2);
+        for run in stencil {
+            // y and z only (x is not pruned, see `Run`).
+            let gap2: f64 = (run.lines.iter().zip(u))
+                .take(D)
+                .skip(1)
+                .map(|((a, b), uk)| (a + b * uk) * (a + b * uk))
                 .sum();
             if gap2 >= reach2 {
                 continue;
             }
-            let (from, to) = s.range[(cell as isize + step) as usize];
-            for j in from..to {
-                if near(&wi, &s.w[j as usize]) {
-                    partner.push(j);
-                }
+            let first = (cell as isize + run.first) as usize;
+            for range in contiguous(&s.range[first..first + run.cells]) {
+                push_near::<D>(&mut partner, range, &s.w, &wi, reach2);
             }
         }
         while !(partner.len() - *start.last().unwrap_or(&0) as usize).is_multiple_of(LANES) {
@@ -239,8 +295,20 @@ pub(super) fn build(g: &Geometry, reach: f64, x: &[f64], hint: usize) -> Layout 
         }
         start.push(partner.len() as u32);
     }
-    debug_assert!(DUMMY_DISTANCE > 2.0 * g.shortest_edge());
-    s.layout.start = start;
-    s.layout.partner = partner;
-    s.layout
+    (start, partner)
+}
+
+/// The cells' slot ranges with neighbours that touch merged (owned cells
+/// next to each other always touch; a ghost cell starts a range of its
+/// own).
+fn contiguous(cells: &[(u32, u32)]) -> impl Iterator<Item = (u32, u32)> + '_ {
+    let mut k = 0;
+    std::iter::from_fn(move || {
+        let (from, mut to) = *cells.get(k)?;
+        k += 1;
+        while let Some(&(_, end)) = cells.get(k).filter(|c| c.0 == to) {
+            (to, k) = (end, k + 1);
+        }
+        Some((from, to))
+    })
 }
