@@ -11,6 +11,7 @@ const [pkg, out] = process.argv.slice(2);
 const js = fs.readFileSync(path.join(pkg, 'particle_lab.js'), 'utf8');
 const wasm = fs.readFileSync(path.join(pkg, 'particle_lab_bg.wasm')).toString('base64');
 const css = fs.readFileSync(path.join(pkg, 'style.css'), 'utf8');
+const simd = fs.readFileSync(path.join(pkg, 'simd.js'), 'utf8');
 if (!/async function __wbg_init\(/.test(js) || !/export function start\(/.test(js)) {
   throw new Error('particle_lab.js no longer has __wbg_init and start(): update scripts/offline.mjs');
 }
@@ -28,7 +29,11 @@ const html = `<!doctype html>
 <body>
   <main id="app"></main>
   <noscript>particle-lab needs JavaScript and WebAssembly to run its scenes.</noscript>
+  <script>
+${safe(simd)}
+  </script>
   <script type="module">
+if (globalThis.particleLabSimd.missing) throw new Error(globalThis.particleLabSimd.missing);
 ${safe(js)}
 const bytes = Uint8Array.from(atob("${wasm}"), (c) => c.charCodeAt(0));
 await __wbg_init({ module_or_path: bytes });

@@ -13,6 +13,7 @@
 // each with its own state. It loads particle_lab.js, its .wasm and
 // style.css from its own folder.
 import init, { mountScene } from './particle_lab.js';
+import './simd.js';
 
 const here = new URL('.', import.meta.url);
 let loading = null;
@@ -36,6 +37,12 @@ export class ParticleLabScene extends HTMLElement {
     const box = document.createElement('div');
     box.className = 'particle-lab-root';
     this.shadowRoot.replaceChildren(css, box);
+    const { missing } = globalThis.particleLabSimd;
+    if (missing) {
+      box.textContent = missing;
+      box.setAttribute('role', 'alert');
+      return;
+    }
     await load();
     if (!this.isConnected || this.handle) return;
     const params = {};

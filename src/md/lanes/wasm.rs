@@ -32,19 +32,19 @@ impl Lanes for F64x4 {
     }
     #[inline(always)]
     fn add(self, o: Self) -> Self {
-        both(self, o, f64x2_add)
+        both(self, o, |a, b| f64x2_add(a, b))
     }
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
-        both(self, o, f64x2_sub)
+        both(self, o, |a, b| f64x2_sub(a, b))
     }
     #[inline(always)]
     fn mul(self, o: Self) -> Self {
-        both(self, o, f64x2_mul)
+        both(self, o, |a, b| f64x2_mul(a, b))
     }
     #[inline(always)]
     fn div(self, o: Self) -> Self {
-        both(self, o, f64x2_div)
+        both(self, o, |a, b| f64x2_div(a, b))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -56,8 +56,8 @@ impl Lanes for F64x4 {
     }
     #[inline(always)]
     fn keep_below(self, bound: Self, v: Self) -> Self {
-        let m = both(self, bound, f64x2_lt);
-        both(m, v, v128_and)
+        let m = both(self, bound, |a, b| f64x2_lt(a, b));
+        both(m, v, |a, b| v128_and(a, b))
     }
     #[inline(always)]
     fn gather(p: &[Slot<f64>], j: &[u32; LANES]) -> [Self; 3] {
