@@ -113,35 +113,8 @@ mod tests {
 
     #[test]
     fn derivatives_match_centred_differences_of_the_values() {
-        let problems = [
-            Problem::Gaussian {
-                dim: 1,
-                mass: 2.0,
-                a0: 0.7,
-            },
-            Problem::Gaussian {
-                dim: 2,
-                mass: 1.0,
-                a0: 1.0,
-            },
-            Problem::Point { dim: 2, mass: 1.0 },
-            Problem::Step {
-                dim: 1,
-                level: 1.5,
-                half_width: 1.0,
-            },
-            Problem::Step {
-                dim: 2,
-                level: 1.0,
-                half_width: 0.5,
-            },
-            Problem::LambOseen {
-                circulation: 3.0,
-                a0: 1.0,
-            },
-        ];
         let (t, nu, q) = (0.2, 0.5, 1e-4);
-        for p in problems {
+        for p in crate::diffusion::exact::SAMPLES {
             for x in [[0.3, -0.2], [1.1, 0.4], [-0.6, 0.9], [0.0, 0.0]] {
                 let x = if p.dim() == 1 { [x[0], 0.0] } else { x };
                 let c = |x: Point| p.value(x, t, nu).expect("t > 0");

@@ -253,37 +253,41 @@ impl Wave {
     }
 }
 
+/// One of each solution, in 1-D and 2-D where both exist: what the tests
+/// of the solutions and of their derivatives run over.
+#[cfg(test)]
+pub(crate) const SAMPLES: [Problem; 7] = [
+    Problem::Gaussian {
+        dim: 1,
+        mass: 2.0,
+        a0: 0.7,
+    },
+    Problem::Gaussian {
+        dim: 2,
+        mass: 1.0,
+        a0: 1.0,
+    },
+    Problem::Point { dim: 1, mass: 1.0 },
+    Problem::Point { dim: 2, mass: 1.0 },
+    Problem::Step {
+        dim: 1,
+        level: 1.5,
+        half_width: 1.0,
+    },
+    Problem::Step {
+        dim: 2,
+        level: 1.0,
+        half_width: 0.5,
+    },
+    Problem::LambOseen {
+        circulation: 3.0,
+        a0: 1.0,
+    },
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    const ALL: [Problem; 6] = [
-        Problem::Gaussian {
-            dim: 1,
-            mass: 2.0,
-            a0: 0.7,
-        },
-        Problem::Gaussian {
-            dim: 2,
-            mass: 1.0,
-            a0: 1.0,
-        },
-        Problem::Point { dim: 1, mass: 1.0 },
-        Problem::Step {
-            dim: 1,
-            level: 1.5,
-            half_width: 1.0,
-        },
-        Problem::Step {
-            dim: 2,
-            level: 1.0,
-            half_width: 0.5,
-        },
-        Problem::LambOseen {
-            circulation: 3.0,
-            a0: 1.0,
-        },
-    ];
 
     /// Midpoint sums of c and |x|^2 c over |x_k| < 12, spacing q.
     fn moments(p: &Problem, t: f64, nu: f64, q: f64) -> (f64, f64) {
@@ -309,7 +313,7 @@ mod tests {
     #[test]
     fn solutions_keep_their_mass_spread_as_the_heat_equation_and_solve_it() {
         let (nu, t) = (0.3, 0.4);
-        for p in ALL {
+        for p in SAMPLES {
             let (m0, m2) = moments(&p, t, nu, 0.02);
             assert!((m0 / p.mass() - 1.0).abs() < 1e-4, "{} mass {m0}", p.name());
             assert!(
