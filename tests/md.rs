@@ -341,3 +341,36 @@ fn every_backend_of_the_pair_loop_gives_the_same_bits() {
         }
     }
 }
+
+#[test]
+fn energy_and_virial_left_out_change_no_force_and_no_step() {
+    // LjProblem::sums off (in.lj sums them only on its thermo steps): the
+    // same forces and trajectory bit for bit, the energy unread (NaN, not
+    // a stale number), and no trouble reported for it.
+    let run = |sums: bool| {
+        let (s, p) = particle_lab::md::dynamics::in_lj(4);
+        let mut vv = VelocityVerlet::default();
+        vv.start(&p, &s.x, &s.v, 0.005).expect("lattice");
+        p.sums.set(sums);
+        for _ in 0..30 {
+            vv.step(&p).expect("finite");
+        }
+        let (energy, trouble) = (p.last.borrow().energy, p.trouble());
+        let (_, x, v) = vv.state();
+        (x.to_vec(), v.to_vec(), energy, trouble, p.rebuilds())
+    };
+    let (on, off) = (run(true), run(false));
+    assert_eq!((&on.0, &on.1), (&off.0, &off.1), "positions and velocities");
+    assert!(on.2.is_finite() && off.2.is_nan(), "{} {}", on.2, off.2);
+    assert_eq!((on.3, off.3), (None, None));
+    assert!(
+        on.4.is_some_and(|b| b > 1),
+        "the run rebuilt its list: {:?}",
+        on.4
+    );
+    // Asking for the energy turns the sums on for that evaluation only.
+    let (s, p) = particle_lab::md::dynamics::in_lj(4);
+    p.sums.set(false);
+    let e = p.energy(&s.x, &s.v);
+    assert!(e.is_finite() && !p.sums.get(), "{e}");
+}
