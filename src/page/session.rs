@@ -48,6 +48,10 @@ pub struct Frame {
     pub url: bool,
     /// Work in progress: what it is and the fraction done.
     pub progress: Option<(String, f64)>,
+    /// Milliseconds of `clock` spent stepping (or replaying) and on
+    /// background work: which of the two made a long frame long.
+    pub step_ms: f64,
+    pub work_ms: f64,
 }
 
 impl Session {
@@ -229,6 +233,7 @@ impl Session {
             ));
             f.redraw = true;
             f.url = left == 0;
+            f.step_ms = clock() - begin;
             return f;
         }
         if self.playing {
@@ -246,8 +251,11 @@ impl Session {
                 f.url = true;
             }
         }
-        let left = budget_ms - (clock() - begin);
+        let worked = clock();
+        f.step_ms = worked - begin;
+        let left = budget_ms - f.step_ms;
         let work = self.run.work(clock, left.max(1.0));
+        f.work_ms = clock() - worked;
         if let Some(done) = work {
             f.progress = Some((self.run.work_label().to_string(), done));
         }

@@ -68,6 +68,13 @@ fn bench_page(root: &web_sys::Element, name: &str) {
     dom::append(root, &out);
 }
 
+/// What each frame since the last call cost (JSON: when it began, its
+/// stepping, background work and drawing ms), for scripts/bench-frames.mjs.
+#[wasm_bindgen]
+pub fn frame_log() -> String {
+    host::frame_log()
+}
+
 /// Panics on purpose, so the end-to-end tests can see the error banner.
 #[wasm_bindgen]
 pub fn debug_panic() {

@@ -18,6 +18,7 @@ use super::canvas::TextSizes;
 use super::controls::{self, Control};
 use super::dom::{on, window, Ids};
 
+use crate::page::frame_log::{FrameCost, FrameLog};
 use crate::page::{Command, Outcome, SceneRequest, Session};
 use crate::render::chart::PanelLayout;
 use crate::scenes::Run;
@@ -60,6 +61,17 @@ pub struct Host {
 }
 
 pub type Shared = Rc<RefCell<Host>>;
+
+thread_local! {
+    /// Every scene's frames on this page, for [`frame_log`].
+    static FRAMES: RefCell<FrameLog> = RefCell::new(FrameLog::default());
+}
+
+/// The frames since the last call (when each began; its stepping, work and
+/// drawing ms) as JSON, for `scripts/bench-frames.mjs`.
+pub fn frame_log() -> String {
+    FRAMES.with(|log| serde_json::to_string(&log.borrow_mut().drain()).unwrap_or_default())
+}
 
 /// Mounts the scene `req` asks for into `root`, as the app's one scene.
 /// Bad URL values are named in a notice and ignored; clamped values are
@@ -233,14 +245,24 @@ impl Host {
             self.update_play();
         }
         self.dirty |= f.redraw;
+        let mut render_ms = 0.0;
         if self.dirty {
             self.dirty = false;
-            let begin = now();
+            let drawn = now();
             self.render();
-            self.costs.1 = 0.9 * self.costs.1 + 0.1 * (now() - begin);
+            render_ms = now() - drawn;
+            self.costs.1 = 0.9 * self.costs.1 + 0.1 * render_ms;
             self.post_state(now());
         }
         self.describe();
+        FRAMES.with(|log| {
+            log.borrow_mut().push(FrameCost {
+                at_ms: begin,
+                step_ms: f.step_ms,
+                work_ms: f.work_ms,
+                render_ms,
+            })
+        });
     }
 }
 
