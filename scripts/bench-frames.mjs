@@ -29,6 +29,7 @@ const arg = (name, dflt) => {
 // Records every requestAnimationFrame callback's time (installed at the
 // first drawing, so a scene's build before it is not counted as a frame).
 const watchFrames = () => {
+  window.wasmBindings.frame_log();
   window.__frames = [];
   const tick = (t) => { window.__frames.push(t); requestAnimationFrame(tick); };
   requestAnimationFrame(tick);
@@ -71,13 +72,15 @@ const frameLog = (page) => page.evaluate(() => JSON.parse(window.wasmBindings.fr
 // Opens url, plays it if Play is enabled, and measures its frames.
 async function measure(browser, url, { warmup, seconds, workCap, alwaysWarm = false }) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  // A page whose frames take seconds (a corner) answers slowly, not never.
+  page.setDefaultTimeout(120_000);
   const t0 = Date.now();
   await page.goto(url);
   await page.locator('canvas#figure[data-steps]').waitFor({ timeout: 120_000 });
   const openMs = Date.now() - t0;
   const notices = await page.locator('#notices p').allInnerTexts();
+  // The opening frames are not measured: the log is emptied as the watch starts.
   await page.evaluate(watchFrames);
-  await frameLog(page); // the opening frames are not measured
   // A single-URL run warms up whatever the page does (as it always has).
   const working = !alwaysWarm && (await busy(page));
   const play = page.locator('#play');
@@ -85,8 +88,7 @@ async function measure(browser, url, { warmup, seconds, workCap, alwaysWarm = fa
   if (playable && (await play.innerText()) === 'Play') await play.click();
   if (!working) {
     await page.waitForTimeout(warmup * 1000);
-    await page.evaluate(() => { window.__frames = []; });
-    await frameLog(page);
+    await page.evaluate(() => { window.__frames = []; window.wasmBindings.frame_log(); });
   }
   const s0 = await dataset(page, 'steps');
   const start = Date.now();
@@ -156,6 +158,7 @@ function table(results) {
     '|---|---|---|---|---|---|---|---|---|---|---|---|',
   ];
   for (const r of results) {
+    if (r.error) { rows.push(`| ${r.query} | ${r.kind} | not measured: ${r.error} |`); continue; }
     const work = r.work_s ? ` (work ${r.work_s.toFixed(1)} s${r.work_done ? '' : ', not done'})` : '';
     rows.push(`| ${r.query} | ${r.kind}${work} | ${f0(r.open_ms)} | ${f0(r.worst_ms)} | ${f0(r.p99_ms)} | ${f1(r.median_ms)} | ${f0(r.fps)} | ${f1(r.steps_per_frame)} | ${r.step_ms} | ${r.render_ms} | ${r.long.length} | ${cause(r)} |`);
   }
@@ -178,7 +181,7 @@ async function all() {
   const results = [];
   for (const scene of scenes) {
     for (const p of await pagesOf(browser, base, scene, corners, skip)) {
-      const r = { ...p, ...(await measure(browser, base + p.query, opts)) };
+      const r = { ...p, ...(await measure(browser, base + p.query, opts).catch((e) => ({ error: String(e).split('\n')[0], long: [] }))) };
       console.error(JSON.stringify(r));
       results.push(r);
     }

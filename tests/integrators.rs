@@ -296,3 +296,39 @@ fn counted_force_evaluations_match_each_declaration() {
         assert_eq!(per_100, want, "{}", info.name);
     }
 }
+
+/// Issue 17: a work-precision point whose run is too short for the clock is
+/// timed again, a batch per piece, so no piece of the sweep holds a frame
+/// for a whole timing (calibration and three batches took 26-41 ms in one
+/// piece in Chromium). The clock moves 2 ms per reading, so every run reads
+/// as too short and the timing's calibration keeps growing its batches;
+/// a piece that read it more than twice would be doing more than one batch.
+#[test]
+fn a_work_precision_piece_times_one_batch_at_most() {
+    use particle_lab::experiments::sweep::{Kind, Sweep};
+    use particle_lab::work::Sliced;
+    let now = std::cell::Cell::new(0.0);
+    let readings = std::cell::Cell::new(0u32);
+    let clock = || {
+        readings.set(readings.get() + 1);
+        now.set(now.get() + 2.0);
+        now.get()
+    };
+    let kepler = Box::new(Kepler { eccentricity: 0.5 });
+    let mut sweep = Sweep::new(
+        Kind::WorkPrecision,
+        kepler,
+        &[Scheme::ExplicitEuler],
+        (0.01, 2.0, 1),
+    );
+    for piece in 0..14 {
+        readings.set(0);
+        assert!(sweep.piece(&clock), "piece {piece}");
+        assert!(
+            readings.get() <= 2,
+            "piece {piece} read the clock {} times",
+            readings.get()
+        );
+    }
+    assert!(sweep.work[0][0].is_none(), "still timing the first point");
+}

@@ -16,7 +16,7 @@ use super::measures::{
 };
 use crate::integrators::{Counted, Integrator, Scheme};
 use crate::problems::TestProblem;
-use crate::work::{time_per_run, Sliced};
+use crate::work::{Sliced, Timing};
 use std::collections::VecDeque;
 
 /// Step counts of the reversibility experiment.
@@ -51,6 +51,14 @@ enum Job {
     Work { track: usize, k: usize },
 }
 
+/// A work run too short for the clock, timed again a batch per piece.
+struct Retiming {
+    track: usize,
+    k: usize,
+    run: Work,
+    timing: Timing,
+}
+
 /// A convergence or work run under way.
 struct Active {
     job: Job,
@@ -73,6 +81,7 @@ pub struct Sweep {
     problem: Box<dyn TestProblem>,
     jobs: VecDeque<Job>,
     active: Option<Active>,
+    retiming: Option<Retiming>,
     total: usize,
     reference: Option<Result<State, String>>,
     /// Distance from the start after N forward, N back, per track and N.
@@ -132,6 +141,7 @@ impl Sweep {
             total: jobs.len(),
             jobs,
             active: None,
+            retiming: None,
             reference: None,
             reversal: vec![vec![f64::NAN; REVERSAL_STEPS.len()]; tracks],
             global: vec![vec![f64::NAN; points]; tracks],
@@ -147,7 +157,7 @@ impl Sweep {
     }
 
     pub fn done(&self) -> bool {
-        self.jobs.is_empty() && self.active.is_none()
+        self.jobs.is_empty() && self.active.is_none() && self.retiming.is_none()
     }
 
     /// The dt of each point of the grid.
@@ -272,28 +282,45 @@ impl Sweep {
                 self.next_convergence(a.job);
             }
             Job::Work { track, k } if !failed => {
-                let millis = self.timed(track, a.total, a.millis, clock);
-                self.work[track][k] = Some(Work {
+                let run = Work {
                     steps: a.total,
                     error,
                     forces: a.forces,
-                    millis,
-                });
+                    millis: a.millis,
+                };
+                if a.millis >= TIMING_MS {
+                    self.work[track][k] = Some(run);
+                } else {
+                    // Too short for the clock: timed again, a batch per piece.
+                    self.retiming = Some(Retiming {
+                        track,
+                        k,
+                        run,
+                        timing: Timing::new(TIMING_MS, TIMING_BATCHES),
+                    });
+                }
             }
             _ => {}
         }
     }
 
-    /// The wall time of a work run: as measured if it was long enough for
-    /// the clock, else the run again in batches of TIMING_MS.
-    fn timed(&self, track: usize, steps: u64, millis: f64, clock: &dyn Fn() -> f64) -> f64 {
-        if millis >= TIMING_MS {
-            return millis;
-        }
+    /// One batch of a short work run timed again; its point is set when
+    /// the last batch is taken.
+    fn retime(&mut self, clock: &dyn Fn() -> f64) {
+        let Some(r) = self.retiming.as_mut() else {
+            return;
+        };
+        let (p, scheme) = (self.problem.as_ref(), self.schemes[r.track]);
+        let (steps, substeps) = (r.run.steps, self.substeps);
         let dt = self.t_final / steps as f64;
-        time_per_run(clock, TIMING_MS, TIMING_BATCHES, || {
-            let _ = run(self.problem.as_ref(), self.fresh(track).as_mut(), dt, steps);
-        })
+        let Some(millis) = r.timing.batch(clock, || {
+            let _ = run(p, scheme.build(substeps).as_mut(), dt, steps);
+        }) else {
+            return;
+        };
+        let (track, k, work) = (r.track, r.k, r.run);
+        self.work[track][k] = Some(Work { millis, ..work });
+        self.retiming = None;
     }
 
     /// After convergence point k of a track: its next point, or the next
@@ -362,7 +389,9 @@ impl Sweep {
 
 impl Sliced for Sweep {
     fn piece(&mut self, clock: &dyn Fn() -> f64) -> bool {
-        if self.active.is_some() {
+        if self.retiming.is_some() {
+            self.retime(clock);
+        } else if self.active.is_some() {
             self.advance(clock);
         } else if let Some(job) = self.jobs.pop_front() {
             self.run(job);

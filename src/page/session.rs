@@ -5,6 +5,7 @@ use super::command::Command;
 use super::query;
 use super::request::{host_number, SceneRequest, MAX_SPEED};
 use crate::scenes::{Params, Run, SceneSpec};
+use crate::work::another_fits;
 
 /// Which pointer action a Press or Drag command is.
 enum PointerKind {
@@ -218,12 +219,17 @@ impl Session {
     pub fn frame(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Frame {
         let begin = clock();
         let mut f = Frame::default();
+        // Steps stop before one as long as the longest so far would overrun
+        // the budget (a 10 ms step is not begun at 11 of 12 ms).
+        let mut longest: f64 = 0.0;
         if self.replaying() {
-            while self.replay.0 > 0 && clock() - begin < budget_ms {
+            while self.replay.0 > 0 && another_fits(clock() - begin, longest, budget_ms) {
+                let start = clock();
                 self.replay.0 -= 1;
                 if !self.run.step() {
                     self.replay.0 = 0;
                 }
+                longest = longest.max(clock() - start);
             }
             let (left, total) = self.replay;
             let done = 1.0 - left as f64 / total.max(1) as f64;
@@ -241,9 +247,13 @@ impl Session {
             // than fit in the frame's budget (speed = 1000 on 32,000 atoms
             // would otherwise hold a frame for seconds).
             for taken in 0..self.speed {
-                if (taken > 0 && clock() - begin >= budget_ms) || !self.run.step() {
+                let start = clock();
+                if (taken > 0 && !another_fits(start - begin, longest, budget_ms))
+                    || !self.run.step()
+                {
                     break;
                 }
+                longest = longest.max(clock() - start);
             }
             f.redraw = true;
             if self.run.divergence_message().is_some() {
