@@ -18,6 +18,7 @@
 // dist/ served at --base (python3 -m http.server 8185 --bind 127.0.0.1 --directory dist).
 import { chromium } from '@playwright/test';
 import { readFileSync, writeFileSync } from 'node:fs';
+import { loadavg } from 'node:os';
 
 const LONG_MS = 50;
 const argv = process.argv.slice(2);
@@ -109,6 +110,8 @@ async function measure(browser, url, { warmup, seconds, workCap, alwaysWarm = fa
     steps_per_frame: stats.frames ? (s1 - s0) / stats.frames : 0,
     steps_per_second: (1000 * (s1 - s0)) / (times.at(-1) - times[0] || 1),
     step_ms: await dataset(page, 'stepMs'), render_ms: await dataset(page, 'renderMs'),
+    // The machine's 1-minute load at the end: other work shares the cores.
+    load: loadavg()[0],
     notices,
   };
   await page.close();
@@ -154,13 +157,13 @@ function cause(r) {
 
 function table(results) {
   const rows = [
-    '| page | kind | open ms | worst ms | p99 ms | median ms | fps | steps/frame | step ms | render ms | frames > 50 ms | worst frame: page ms (step, work, render) and browser ms |',
-    '|---|---|---|---|---|---|---|---|---|---|---|---|',
+    '| page | kind | open ms | worst ms | p99 ms | median ms | fps | steps/frame | step ms | render ms | frames > 50 ms | worst frame: page ms (step, work, render) and browser ms | load |',
+    '|---|---|---|---|---|---|---|---|---|---|---|---|---|',
   ];
   for (const r of results) {
     if (r.error) { rows.push(`| ${r.query} | ${r.kind} | not measured: ${r.error} |`); continue; }
     const work = r.work_s ? ` (work ${r.work_s.toFixed(1)} s${r.work_done ? '' : ', not done'})` : '';
-    rows.push(`| ${r.query} | ${r.kind}${work} | ${f0(r.open_ms)} | ${f0(r.worst_ms)} | ${f0(r.p99_ms)} | ${f1(r.median_ms)} | ${f0(r.fps)} | ${f1(r.steps_per_frame)} | ${r.step_ms} | ${r.render_ms} | ${r.long.length} | ${cause(r)} |`);
+    rows.push(`| ${r.query} | ${r.kind}${work} | ${f0(r.open_ms)} | ${f0(r.worst_ms)} | ${f0(r.p99_ms)} | ${f1(r.median_ms)} | ${f0(r.fps)} | ${f1(r.steps_per_frame)} | ${r.step_ms} | ${r.render_ms} | ${r.long.length} | ${cause(r)} | ${r.load.toFixed(1)} |`);
   }
   return rows.join('\n');
 }
