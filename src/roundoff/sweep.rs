@@ -11,7 +11,11 @@ use crate::work::Sliced;
 use std::collections::VecDeque;
 
 /// Steps a run takes between looks at the clock.
-const CHUNK: u64 = 20_000;
+const CHUNK: u64 = 1_000;
+/// A piece stops taking chunks once this many ms have passed: 20,000 steps
+/// of 6-digit decimal arithmetic took about 40 ms in Chromium, one piece
+/// that held a frame to 67 ms (issue 17).
+const PIECE_MS: f64 = 4.0;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Curve {
@@ -146,10 +150,15 @@ impl Sweep {
 }
 
 impl Sliced for Sweep {
-    fn piece(&mut self, _clock: &dyn Fn() -> f64) -> bool {
+    fn piece(&mut self, clock: &dyn Fn() -> f64) -> bool {
         match self.active.take() {
             Some((c, k, mut run)) => {
-                if run.advance(CHUNK) {
+                let begin = clock();
+                let mut ended = run.advance(CHUNK);
+                while !ended && clock() - begin < PIECE_MS {
+                    ended = run.advance(CHUNK);
+                }
+                if ended {
                     let e = global_error(run.as_ref());
                     let s = &mut self.sums[c][k];
                     *s = (s.0 + e * e, s.1 + 1);
@@ -173,5 +182,36 @@ impl Sliced for Sweep {
         } else {
             1.0 - (self.jobs.len() + self.active.is_some() as usize) as f64 / self.total as f64
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_piece_stops_taking_chunks_when_its_time_is_up() {
+        // A clock that moves 1 ms per reading: a piece reads it once at its
+        // start and once after each chunk, so it takes PIECE_MS chunks.
+        let now = std::cell::Cell::new(0.0);
+        let clock = || {
+            now.set(now.get() + 1.0);
+            now.get()
+        };
+        let mut sweep = Sweep::plan(Precision::Decimal(6), &[Scheme::ExplicitEuler], false, 1.0);
+        let mut checked = 0;
+        for _ in 0..400 {
+            let before = sweep.active.as_ref().map(|a| (a.0, a.1, a.2.steps_left()));
+            assert!(sweep.piece(&clock));
+            let after = sweep.active.as_ref().map(|a| (a.0, a.1, a.2.steps_left()));
+            if let (Some(b), Some(a)) = (before, after) {
+                if (b.0, b.1) == (a.0, a.1) && b.2 > a.2 {
+                    // 4 chunks of 1,000 (a piece took 20,000 steps at once).
+                    assert!(b.2 - a.2 <= 4_000, "{} steps in one piece", b.2 - a.2);
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 10, "{checked} long runs seen");
     }
 }
