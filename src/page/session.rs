@@ -5,7 +5,6 @@ use super::command::Command;
 use super::query;
 use super::request::{host_number, SceneRequest, MAX_SPEED};
 use crate::scenes::{Params, Run, SceneSpec};
-use crate::work::another_fits;
 
 /// Which pointer action a Press or Drag command is.
 enum PointerKind {
@@ -219,17 +218,12 @@ impl Session {
     pub fn frame(&mut self, clock: &dyn Fn() -> f64, budget_ms: f64) -> Frame {
         let begin = clock();
         let mut f = Frame::default();
-        // Steps stop before one as long as the longest so far would overrun
-        // the budget (a 10 ms step is not begun at 11 of 12 ms).
-        let mut longest: f64 = 0.0;
         if self.replaying() {
-            while self.replay.0 > 0 && another_fits(clock() - begin, longest, budget_ms) {
-                let start = clock();
+            while self.replay.0 > 0 && clock() - begin < budget_ms {
                 self.replay.0 -= 1;
                 if !self.run.step() {
                     self.replay.0 = 0;
                 }
-                longest = longest.max(clock() - start);
             }
             let (left, total) = self.replay;
             let done = 1.0 - left as f64 / total.max(1) as f64;
@@ -246,14 +240,15 @@ impl Session {
             // `speed` steps per frame at most: at least one, and no more
             // than fit in the frame's budget (speed = 1000 on 32,000 atoms
             // would otherwise hold a frame for seconds).
+            // Steps are not held to work::another_fits: stopping before a
+            // step that might not fit cut lyapunov's 8 steps per frame to
+            // 6-7 (issue 17's other goal); a step begun near the budget's end
+            // takes 4,000-atom lyapunov's stepping to 20 ms, still a 50 ms
+            // frame at worst (BENCHMARKS.md, "Frames").
             for taken in 0..self.speed {
-                let start = clock();
-                if (taken > 0 && !another_fits(start - begin, longest, budget_ms))
-                    || !self.run.step()
-                {
+                if (taken > 0 && clock() - begin >= budget_ms) || !self.run.step() {
                     break;
                 }
-                longest = longest.max(clock() - start);
             }
             f.redraw = true;
             if self.run.divergence_message().is_some() {
