@@ -48,6 +48,10 @@ pub struct Frame {
     pub url: bool,
     /// Work in progress: what it is and the fraction done.
     pub progress: Option<(String, f64)>,
+    /// Milliseconds of `clock` spent stepping (or replaying) and on
+    /// background work: which of the two made a long frame long.
+    pub step_ms: f64,
+    pub work_ms: f64,
 }
 
 impl Session {
@@ -229,12 +233,18 @@ impl Session {
             ));
             f.redraw = true;
             f.url = left == 0;
+            f.step_ms = clock() - begin;
             return f;
         }
         if self.playing {
             // `speed` steps per frame at most: at least one, and no more
             // than fit in the frame's budget (speed = 1000 on 32,000 atoms
             // would otherwise hold a frame for seconds).
+            // Steps are not held to work::another_fits: stopping before a
+            // step that might not fit cut lyapunov's 8 steps per frame to
+            // 6-7 (issue 17's other goal); a step begun near the budget's end
+            // takes 4,000-atom lyapunov's stepping to 20 ms, still a 50 ms
+            // frame at worst (BENCHMARKS.md, "Frames").
             for taken in 0..self.speed {
                 if (taken > 0 && clock() - begin >= budget_ms) || !self.run.step() {
                     break;
@@ -246,8 +256,11 @@ impl Session {
                 f.url = true;
             }
         }
-        let left = budget_ms - (clock() - begin);
+        let worked = clock();
+        f.step_ms = worked - begin;
+        let left = budget_ms - f.step_ms;
         let work = self.run.work(clock, left.max(1.0));
+        f.work_ms = clock() - worked;
         if let Some(done) = work {
             f.progress = Some((self.run.work_label().to_string(), done));
         }
