@@ -12,7 +12,7 @@
 use super::Table;
 use crate::integrators::verlet::VelocityVerlet;
 use crate::integrators::Integrator;
-use crate::md::dynamics::{in_lj, LjProblem};
+use crate::md::dynamics::{in_lj, LjProblem, IN_LJ_SKIN};
 use crate::md::pair_forces::{lj_pair_forces_in, Backend, Workspace};
 use crate::md::pair_list::PairList;
 use crate::md::thermo::thermo_of;
@@ -66,7 +66,7 @@ pub fn md(clock: &dyn Fn() -> f64) -> Table {
     rows.push(last);
     let builds = steps.iter().filter(|s| s.rebuilt).count();
     let parts = [
-        ("pair".to_string(), pair_ms(&end, &p)(clock)),
+        ("pair".to_string(), pair_ms(&end, &p, clock)),
         (format!("neigh ({builds} builds)"), neigh_ms(&steps)),
     ];
     let rest = millis - parts.iter().map(|(_, ms)| ms).sum::<f64>();
@@ -111,25 +111,23 @@ fn neigh_ms(steps: &[Step]) -> f64 {
 /// and virial) replayed on the last positions and a list built there, so
 /// with the list and positions warm in cache (the run's own evaluations
 /// follow the integrator's sweeps over memory: this is a lower bound).
-fn pair_ms<'a>(end: &'a System, p: &'a LjProblem) -> impl Fn(&dyn Fn() -> f64) -> f64 + 'a {
-    move |clock| {
-        let g = &p.geometry;
-        let mut list = PairList::new(0.3);
-        list.update(g, p.lj.rc, &end.x);
-        let (mut work, mut f) = (Workspace::default(), vec![0.0; end.x.len()]);
-        let t = clock();
-        for k in 0..=STEPS {
-            let sums = k == 0 || k == STEPS;
-            lj_pair_forces_in(
-                g,
-                &p.lj,
-                &list,
-                &mut work,
-                (&end.x, &mut f),
-                sums,
-                Backend::Best,
-            );
-        }
-        clock() - t
+fn pair_ms(end: &System, p: &LjProblem, clock: &dyn Fn() -> f64) -> f64 {
+    let g = &p.geometry;
+    let mut list = PairList::new(IN_LJ_SKIN);
+    list.update(g, p.lj.rc, &end.x);
+    let (mut work, mut f) = (Workspace::default(), vec![0.0; end.x.len()]);
+    let t = clock();
+    for k in 0..=STEPS {
+        let sums = k == 0 || k == STEPS;
+        lj_pair_forces_in(
+            g,
+            &p.lj,
+            &list,
+            &mut work,
+            (&end.x, &mut f),
+            sums,
+            Backend::Best,
+        );
     }
+    clock() - t
 }

@@ -104,6 +104,9 @@ impl Problem for LjProblem {
     }
 }
 
+/// in.lj's Verlet skin (`neighbor 0.3 bin`).
+pub const IN_LJ_SKIN: f64 = 0.3;
+
 /// LAMMPS's bench/in.lj at `cells`^3 fcc cells (20: 32,000 atoms): rho =
 /// 0.8442, T = 1.44 from a fixed seed, rc = 2.5 plain cut, Verlet list with
 /// skin 0.3. The bench, the parity test and the tests start from it.
@@ -113,7 +116,7 @@ pub fn in_lj(cells: usize) -> (System, LjProblem) {
     let p = LjProblem::new(
         s.geometry(),
         LennardJones::new(2.5, Cutoff::Truncated),
-        Box::new(VerletList::new(0.3)),
+        Box::new(VerletList::new(IN_LJ_SKIN)),
     );
     (s, p)
 }

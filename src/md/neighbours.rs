@@ -255,9 +255,7 @@ impl VerletList {
             work: Workspace::default(),
         }
     }
-}
 
-impl VerletList {
     fn evaluate(
         &mut self,
         g: &Geometry,
